@@ -1,0 +1,102 @@
+# rotspring: rotating helical springs and double-plunger overspeed trip bolts
+cmake_minimum_required(VERSION 3.18)
+project(rotspring VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RS_WERROR   "Treat compiler warnings as errors (CI)" OFF)
+option(RS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+if(RS_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(RS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- third-party libraries ----------------------------------------------------
+# SUNDIALS ships a CMake config; Check and libconfig ship pkg-config files;
+# SuiteSparse 5.12 ships neither, so CHOLMOD is found by header and library.
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CHECK     REQUIRED IMPORTED_TARGET check)
+pkg_check_modules(LIBCONFIG REQUIRED IMPORTED_TARGET libconfig)
+find_library(M_LIB m REQUIRED)
+
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+add_library(SuiteSparse::cholmod UNKNOWN IMPORTED)
+set_target_properties(SuiteSparse::cholmod PROPERTIES
+  IMPORTED_LOCATION "${CHOLMOD_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${SUITESPARSECONFIG_LIBRARY}")
+
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+if(NOT GNUPLOT_EXECUTABLE)
+  message(WARNING "gnuplot not found: --plot will report it at run time")
+endif()
+
+# ---- the physics, one static library per module (src/<module>/) --------------
+function(rs_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.c")
+  if(src)
+    add_library(rs_${name} STATIC ${src})
+    target_include_directories(rs_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src/${name}")
+  else() # header-only module
+    add_library(rs_${name} INTERFACE)
+    target_include_directories(rs_${name} INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/src/${name}")
+  endif()
+  rs_link(${name} ${M_DEPS} ${M_LIB})
+endfunction()
+
+# Link a module to libraries: PUBLIC for a compiled module, INTERFACE for a
+# header-only one.
+function(rs_link name)
+  get_target_property(type rs_${name} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_link_libraries(rs_${name} INTERFACE ${ARGN})
+  else()
+    target_link_libraries(rs_${name} PUBLIC ${ARGN})
+  endif()
+endfunction()
+
+rs_module(util)
+rs_module(formula DEPS rs_util)
+rs_module(geom    DEPS rs_util)
+rs_module(elem    DEPS rs_geom rs_util)
+rs_module(solve   DEPS rs_util)
+rs_link(solve SuiteSparse::cholmod)
+rs_module(model   DEPS rs_solve rs_elem rs_geom rs_formula rs_util)
+rs_module(case    DEPS rs_model rs_formula rs_util PkgConfig::LIBCONFIG)
+rs_module(trip    DEPS rs_formula rs_util)
+rs_link(trip SUNDIALS::cvode SUNDIALS::nvecserial
+  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+rs_module(output  DEPS rs_case rs_model rs_util)
+target_compile_definitions(rs_output PUBLIC RS_GNUPLOT="${GNUPLOT_EXECUTABLE}")
+
+add_library(rotspring_core INTERFACE)
+target_link_libraries(rotspring_core INTERFACE rs_output rs_case rs_trip rs_model rs_solve
+  rs_elem rs_geom rs_formula rs_util)
+
+file(GLOB cli_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c")
+add_executable(rotspring ${cli_src})
+target_link_libraries(rotspring PRIVATE rotspring_core)
+target_compile_definitions(rotspring PRIVATE RS_VERSION="${PROJECT_VERSION}")
+
+# ---- tests --------------------------------------------------------------------
+list(APPEND CMAKE_CTEST_ARGUMENTS "--output-on-failure")
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

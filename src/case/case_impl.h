@@ -1,0 +1,54 @@
+/* case_impl.h: libconfig helpers shared by the case readers (private to src/case) */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_CASE_IMPL_H
+#define RS_CASE_IMPL_H
+
+#include <libconfig.h>
+
+#include "rs_formula.h"
+#include "rs_util.h"
+
+/* Where a setting came from, for messages. */
+typedef struct rs_reader {
+    const char *path; /* case file */
+    rs_diag *diag;
+} rs_reader;
+
+/* Setting path "parent.name" (or "parent.[i]") into buf. */
+const char *rs_cfg_path(char *buf, size_t len, const char *parent, const char *name);
+/* Line of a setting (or of its parent when the setting is absent). */
+int rs_cfg_line(const config_setting_t *s);
+/* Report members of group that are not in known (NULL-terminated), naming the
+ * closest known one.  Returns the number reported. */
+int rs_cfg_check_keys(rs_reader *r, const config_setting_t *group, const char *parent,
+                      const char *const *known);
+/* A quantity of dimension dim: a plain number (SI) or a string with a unit.
+ * A missing setting gives def when !required, else an error.  Returns RS_OK
+ * (value in *out), RS_ERR_INPUT (message written).  *found says whether the
+ * setting was there (may be NULL). */
+int rs_cfg_quantity(rs_reader *r, const config_setting_t *group, const char *parent,
+                    const char *name, rs_dim dim, int required, double def, double *out, int *found);
+/* The same for an element (already looked up) of a list or array. */
+int rs_cfg_quantity_elem(rs_reader *r, const config_setting_t *s, const char *path, rs_dim dim,
+                         double *out);
+/* An integer setting (no unit). */
+int rs_cfg_int(rs_reader *r, const config_setting_t *group, const char *parent, const char *name,
+               int required, int def, int *out);
+/* A string setting; *out points into the config (valid while it lives). */
+int rs_cfg_string(rs_reader *r, const config_setting_t *group, const char *parent, const char *name,
+                  int required, const char *def, const char **out);
+/* A boolean setting. */
+int rs_cfg_bool(rs_reader *r, const config_setting_t *group, const char *parent, const char *name,
+                int def, int *out);
+/* A sub-group; required ones missing are an error.  NULL when absent. */
+const config_setting_t *rs_cfg_group(rs_reader *r, const config_setting_t *group, const char *parent,
+                                     const char *name, int required);
+/* Read and check one spring group (verify cases' "spring", trip cases'
+ * "springs" elements) into s, rate and mass derived.  Returns the number of
+ * errors found (0 when s is usable). */
+int rs_cfg_spring(rs_reader *r, const config_setting_t *group, const char *path, rs_spring *s);
+/* Open and parse path; on failure report "FILE:LINE: error: TEXT" and return
+ * RS_ERR_INPUT (cfg destroyed). */
+int rs_cfg_open(rs_reader *r, config_t *cfg);
+
+#endif /* RS_CASE_IMPL_H */

@@ -1,0 +1,210 @@
+/* cfg.c: typed, unit-aware access to libconfig settings with file:line diagnostics */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "case_impl.h"
+
+const char *rs_cfg_path(char *buf, size_t len, const char *parent, const char *name)
+{
+    if (parent && *parent)
+        snprintf(buf, len, "%s.%s", parent, name);
+    else
+        snprintf(buf, len, "%s", name);
+    return buf;
+}
+
+int rs_cfg_line(const config_setting_t *s)
+{
+    for (; s; s = config_setting_parent(s)) {
+        int line = (int)config_setting_source_line(s);
+        if (line > 0) return line;
+    }
+    return 0;
+}
+
+int rs_cfg_open(rs_reader *r, config_t *cfg)
+{
+    config_init(cfg);
+    if (config_read_file(cfg, r->path) == CONFIG_TRUE) return RS_OK;
+    if (config_error_type(cfg) == CONFIG_ERR_FILE_IO)
+        rs_diag_error(r->diag, r->path, 0, NULL, "cannot read the case file (missing or unreadable)");
+    else
+        rs_diag_error(r->diag, config_error_file(cfg) ? config_error_file(cfg) : r->path,
+                      config_error_line(cfg), NULL, "%s (libconfig syntax: name = value;)",
+                      config_error_text(cfg));
+    config_destroy(cfg);
+    return RS_ERR_INPUT;
+}
+
+int rs_cfg_check_keys(rs_reader *r, const config_setting_t *group, const char *parent,
+                      const char *const *known)
+{
+    int n = config_setting_length(group), bad = 0;
+    for (int i = 0; i < n; i++) {
+        const config_setting_t *s = config_setting_get_elem(group, (unsigned)i);
+        const char *name = config_setting_name(s);
+        if (!name) continue;
+        int ok = 0, best = -1, best_d = 1 << 30;
+        for (int k = 0; known[k]; k++) {
+            if (strcmp(name, known[k]) == 0) ok = 1;
+            int dist = rs_edit_distance(name, known[k]);
+            if (dist < best_d) {
+                best_d = dist;
+                best = k;
+            }
+        }
+        if (ok) continue;
+        char path[256];
+        rs_cfg_path(path, sizeof path, parent, name);
+        if (best >= 0)
+            rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "unknown setting (did you mean '%s'?)",
+                          known[best]);
+        else
+            rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "unknown setting");
+        bad++;
+    }
+    return bad;
+}
+
+static void expected_quantity(rs_reader *r, const config_setting_t *s, const char *path, rs_dim dim)
+{
+    if (dim == RS_DIM_NONE)
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected a plain number");
+    else
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path,
+                      "expected a quantity (a number in %s, or a string with a unit: %s)",
+                      rs_dim_si_unit(dim), rs_dim_examples(dim));
+}
+
+int rs_cfg_quantity_elem(rs_reader *r, const config_setting_t *s, const char *path, rs_dim dim,
+                         double *out)
+{
+    double v;
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_INT:
+    case CONFIG_TYPE_INT64: v = (double)config_setting_get_int64(s); break;
+    case CONFIG_TYPE_FLOAT: v = config_setting_get_float(s); break;
+    case CONFIG_TYPE_STRING: {
+        char why[256];
+        const char *text = config_setting_get_string(s);
+        if (rs_unit_parse(text, dim, &v, why, sizeof why) != RS_OK) {
+            rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "%s (got \"%s\")", why, text);
+            return RS_ERR_INPUT;
+        }
+        break;
+    }
+    default: expected_quantity(r, s, path, dim); return RS_ERR_INPUT;
+    }
+    if (!isfinite(v)) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "must be a finite number");
+        return RS_ERR_INPUT;
+    }
+    *out = v;
+    return RS_OK;
+}
+
+int rs_cfg_quantity(rs_reader *r, const config_setting_t *group, const char *parent,
+                    const char *name, rs_dim dim, int required, double def, double *out, int *found)
+{
+    char path[256];
+    rs_cfg_path(path, sizeof path, parent, name);
+    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
+    if (found) *found = s != NULL;
+    if (!s) {
+        if (required) {
+            rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required setting");
+            return RS_ERR_INPUT;
+        }
+        *out = def;
+        return RS_OK;
+    }
+    return rs_cfg_quantity_elem(r, s, path, dim, out);
+}
+
+int rs_cfg_int(rs_reader *r, const config_setting_t *group, const char *parent, const char *name,
+               int required, int def, int *out)
+{
+    char path[256];
+    rs_cfg_path(path, sizeof path, parent, name);
+    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
+    if (!s) {
+        if (required) {
+            rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required setting");
+            return RS_ERR_INPUT;
+        }
+        *out = def;
+        return RS_OK;
+    }
+    int type = config_setting_type(s);
+    if (type != CONFIG_TYPE_INT && type != CONFIG_TYPE_INT64) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected a whole number");
+        return RS_ERR_INPUT;
+    }
+    long long v = config_setting_get_int64(s);
+    if (v < -1000000000LL || v > 1000000000LL) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "number out of range (got %lld)", v);
+        return RS_ERR_INPUT;
+    }
+    *out = (int)v;
+    return RS_OK;
+}
+
+int rs_cfg_string(rs_reader *r, const config_setting_t *group, const char *parent, const char *name,
+                  int required, const char *def, const char **out)
+{
+    char path[256];
+    rs_cfg_path(path, sizeof path, parent, name);
+    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
+    if (!s) {
+        if (required) {
+            rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required setting");
+            return RS_ERR_INPUT;
+        }
+        *out = def;
+        return RS_OK;
+    }
+    if (config_setting_type(s) != CONFIG_TYPE_STRING) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected a string in double quotes");
+        return RS_ERR_INPUT;
+    }
+    *out = config_setting_get_string(s);
+    return RS_OK;
+}
+
+int rs_cfg_bool(rs_reader *r, const config_setting_t *group, const char *parent, const char *name,
+                int def, int *out)
+{
+    char path[256];
+    rs_cfg_path(path, sizeof path, parent, name);
+    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
+    if (!s) {
+        *out = def;
+        return RS_OK;
+    }
+    if (config_setting_type(s) != CONFIG_TYPE_BOOL) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected true or false");
+        return RS_ERR_INPUT;
+    }
+    *out = config_setting_get_bool(s);
+    return RS_OK;
+}
+
+const config_setting_t *rs_cfg_group(rs_reader *r, const config_setting_t *group, const char *parent,
+                                     const char *name, int required)
+{
+    char path[256];
+    rs_cfg_path(path, sizeof path, parent, name);
+    const config_setting_t *s = config_setting_get_member(group, name);
+    if (!s) {
+        if (required)
+            rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required group { ... }");
+        return NULL;
+    }
+    if (config_setting_type(s) != CONFIG_TYPE_GROUP) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected a group { ... }");
+        return NULL;
+    }
+    return s;
+}

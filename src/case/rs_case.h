@@ -1,0 +1,38 @@
+/* rs_case.h: read and validate a spring case file (libconfig syntax) */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_CASE_H
+#define RS_CASE_H
+
+#include "rs_formula.h"
+#include "rs_model.h"
+#include "rs_util.h"
+
+/* FE settings of a case (group fe). */
+typedef struct rs_fe_settings {
+    rs_model_kind model;   /* fe.model: chain | bar | helix (default bar) */
+    int elements;          /* fe.elements: 1D elements (default 64) */
+    rs_mass_kind mass;     /* fe.mass: consistent | lumped (bar only; default consistent) */
+    int per_coil;          /* fe.per_coil: helix elements per coil (default 24) */
+    char mesh[4096];       /* fe.mesh: helix mesh file, resolved against the case's folder ("" = generate) */
+    int nonlinear;         /* fe.nonlinear: corotational helix (default false) */
+} rs_fe_settings;
+
+/* A verify case: one spring, speeds x adjusting-end positions, FE settings. */
+typedef struct rs_case {
+    char path[4096];       /* file it came from */
+    rs_spring spring;      /* group spring, SI, rate and mass derived */
+    int n_speeds;
+    double *speeds;        /* rotation.speeds [rad/s], ascending as given */
+    int n_offsets;
+    double *offsets;       /* rotation.adjusting_end_positions: signed z_a [m] */
+    rs_fe_settings fe;
+} rs_case;
+
+/* Read path into c (which must be zeroed or freed before).  Every problem
+ * found goes into d as "FILE:LINE: error: SETTING: what (expected)"; up to
+ * RS_DIAG_ERROR_LIMIT are collected before giving up.  Returns RS_OK or
+ * RS_ERR_INPUT.  On failure c holds nothing to free.  Free with rs_case_free. */
+int rs_case_load(const char *path, rs_case *c, rs_diag *d);
+void rs_case_free(rs_case *c); /* releases arrays; accepts a zeroed case */
+
+#endif /* RS_CASE_H */

@@ -1,0 +1,118 @@
+/* spring_cfg.c: read and check one spring group of a case file */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "case_impl.h"
+
+static const char *const spring_keys[] = {"name", "wire_diameter", "mean_diameter", "active_coils",
+                                          "dead_coils", "free_length", "installed_length", "material",
+                                          "rate", "mass", NULL};
+static const char *const material_keys[] = {"youngs_modulus", "poisson_ratio", "density", NULL};
+
+/* value must be > 0 (strict) or >= 0 */
+static int check_positive(rs_reader *r, const config_setting_t *g, const char *parent, const char *name,
+                          double v, int strict)
+{
+    if (strict ? v > 0.0 : v >= 0.0) return 0;
+    char path[256];
+    const config_setting_t *s = config_setting_get_member(g, name);
+    rs_cfg_path(path, sizeof path, parent, name);
+    rs_diag_error(r->diag, r->path, rs_cfg_line(s ? s : g), path, "must be %s (got %g)",
+                  strict ? "positive" : "zero or positive", v);
+    return 1;
+}
+
+static int line_of(const config_setting_t *g, const char *name)
+{
+    const config_setting_t *s = config_setting_get_member(g, name);
+    return rs_cfg_line(s ? s : g);
+}
+
+int rs_cfg_spring(rs_reader *r, const config_setting_t *g, const char *path, rs_spring *s)
+{
+    int before = r->diag->n_errors;
+    char sub[256];
+    memset(s, 0, sizeof *s);
+    rs_cfg_check_keys(r, g, path, spring_keys);
+
+    const char *name = NULL;
+    rs_cfg_string(r, g, path, "name", 0, "spring", &name);
+    snprintf(s->name, sizeof s->name, "%s", name ? name : "spring");
+
+    int ok = 1; /* all geometric quantities read, so cross-checks make sense */
+    ok &= rs_cfg_quantity(r, g, path, "wire_diameter", RS_DIM_LENGTH, 1, 0, &s->wire_d, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, path, "mean_diameter", RS_DIM_LENGTH, 1, 0, &s->mean_d, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, path, "active_coils", RS_DIM_NONE, 1, 0, &s->n_active, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, path, "dead_coils", RS_DIM_NONE, 0, 1.0, &s->n_dead, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, path, "free_length", RS_DIM_LENGTH, 1, 0, &s->free_length, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, path, "installed_length", RS_DIM_LENGTH, 1, 0, &s->installed_length,
+                          NULL) == RS_OK;
+
+    rs_cfg_path(sub, sizeof sub, path, "material");
+    const config_setting_t *mat = rs_cfg_group(r, g, path, "material", 1);
+    int mat_ok = mat != NULL;
+    if (mat) {
+        rs_cfg_check_keys(r, mat, sub, material_keys);
+        mat_ok &= rs_cfg_quantity(r, mat, sub, "youngs_modulus", RS_DIM_PRESSURE, 1, 0, &s->youngs, NULL) ==
+                  RS_OK;
+        mat_ok &= rs_cfg_quantity(r, mat, sub, "poisson_ratio", RS_DIM_NONE, 1, 0, &s->poisson, NULL) ==
+                  RS_OK;
+        mat_ok &= rs_cfg_quantity(r, mat, sub, "density", RS_DIM_DENSITY, 1, 0, &s->density, NULL) == RS_OK;
+        if (mat_ok) {
+            mat_ok &= !check_positive(r, mat, sub, "youngs_modulus", s->youngs, 1);
+            mat_ok &= !check_positive(r, mat, sub, "density", s->density, 1);
+            if (!(s->poisson > -1.0 && s->poisson < 0.5)) {
+                char np[256];
+                rs_cfg_path(np, sizeof np, sub, "poisson_ratio");
+                rs_diag_error(r->diag, r->path, line_of(mat, "poisson_ratio"), np,
+                              "must lie between -1 and 0.5 (got %g)", s->poisson);
+                mat_ok = 0;
+            }
+        }
+    }
+    ok &= rs_cfg_quantity(r, g, path, "rate", RS_DIM_STIFFNESS, 0, 0, &s->rate, &s->rate_given) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, path, "mass", RS_DIM_MASS, 0, 0, &s->mass, &s->mass_given) == RS_OK;
+    if (!ok) return r->diag->n_errors - before;
+
+    int bad = 0;
+    bad += check_positive(r, g, path, "wire_diameter", s->wire_d, 1);
+    bad += check_positive(r, g, path, "mean_diameter", s->mean_d, 1);
+    bad += check_positive(r, g, path, "active_coils", s->n_active, 1);
+    bad += check_positive(r, g, path, "dead_coils", s->n_dead, 0);
+    bad += check_positive(r, g, path, "free_length", s->free_length, 1);
+    bad += check_positive(r, g, path, "installed_length", s->installed_length, 1);
+    if (s->rate_given) bad += check_positive(r, g, path, "rate", s->rate, 1);
+    if (s->mass_given) bad += check_positive(r, g, path, "mass", s->mass, 1);
+    if (bad) return r->diag->n_errors - before;
+
+    if (s->mean_d <= s->wire_d) {
+        rs_cfg_path(sub, sizeof sub, path, "mean_diameter");
+        rs_diag_error(r->diag, r->path, line_of(g, "mean_diameter"), sub,
+                      "must exceed wire_diameter (D = %g mm, d = %g mm): no coil fits", s->mean_d * 1e3,
+                      s->wire_d * 1e3);
+    }
+    if (s->installed_length > s->free_length) {
+        rs_cfg_path(sub, sizeof sub, path, "installed_length");
+        rs_diag_error(r->diag, r->path, line_of(g, "installed_length"), sub,
+                      "exceeds free_length (%g mm > %g mm): a compression spring would be loose between "
+                      "its seats", s->installed_length * 1e3, s->free_length * 1e3);
+    }
+    double solid = rs_spring_solid_length(s);
+    if (s->installed_length < solid) {
+        rs_cfg_path(sub, sizeof sub, path, "installed_length");
+        rs_diag_error(r->diag, r->path, line_of(g, "installed_length"), sub,
+                      "%g mm is below the solid length d (n_a + 2 n_dead) = %g mm: the coils would clash",
+                      s->installed_length * 1e3, solid * 1e3);
+    }
+    if (mat_ok && r->diag->n_errors == before) {
+        rs_spring_derive(s);
+        if (!(isfinite(s->rate) && s->rate > 0 && isfinite(s->mass) && s->mass > 0)) {
+            rs_diag_error(r->diag, r->path, rs_cfg_line(g), path,
+                          "rate or mass is not a finite positive number (k = %g N/m, m = %g kg)", s->rate,
+                          s->mass);
+        }
+    }
+    return r->diag->n_errors - before;
+}

@@ -1,0 +1,99 @@
+/* main.c: rotspring command line: dispatch, diagnostics, exit codes (the only place that exits) */
+/* SPDX-License-Identifier: MIT */
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+static const char usage_text[] =
+    "usage: rotspring COMMAND [ARGS]\n"
+    "\n"
+    "Rotating helical springs and double-plunger overspeed trip bolts.\n"
+    "\n"
+    "commands:\n"
+    "  verify CASE [--model chain|bar] [--elements N] [--csv FILE] [--plot FILE.png|.svg|.pdf]\n"
+    "                 FE seat forces of the case's spring against the closed form,\n"
+    "                 for every speed x adjusting-end position of the case\n"
+    "  info CASE      rate, mass, solid length, critical speed, stress (Wahl)\n"
+    "  help           this text\n"
+    "  version        the version\n"
+    "\n"
+    "exit codes: 0 ok, 1 bad case or mesh, 2 bad usage, 3 numerical failure,\n"
+    "            4 I/O error, 5 physics refusal (critical speed, lift-off, no trip)\n";
+
+int rs_cli_usage_error(rs_diag *d, const char *command, const char *fmt, ...)
+{
+    char text[RS_DIAG_LEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(text, sizeof text, fmt, ap);
+    va_end(ap);
+    rs_diag_error(d, "rotspring", 0, command, "%s (see 'rotspring help')", text);
+    return RS_ERR_USAGE;
+}
+
+int rs_cli_parse_int(rs_diag *d, const char *command, const char *option, const char *text, int min,
+                     int max, int *out)
+{
+    char *end;
+    long v = text ? strtol(text, &end, 10) : 0;
+    if (!text || *text == '\0' || *end != '\0' || v < min || v > max)
+        return rs_cli_usage_error(d, command, "%s expects a whole number from %d to %d (got \"%s\")", option,
+                                  min, max, text ? text : "");
+    *out = (int)v;
+    return RS_OK;
+}
+
+void rs_cli_progress(void *ctx, int done, int total)
+{
+    const char *what = ctx;
+    if (!isatty(2) || total < 20) return;
+    fprintf(stderr, "\r%s: %d/%d speeds", what ? what : "rotspring", done, total);
+    if (done == total) fputc('\n', stderr);
+    fflush(stderr);
+}
+
+static void on_signal(int sig)
+{
+    rs_outfile_abort_all(); /* no half-written outputs */
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+int main(int argc, char **argv)
+{
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    signal(SIGHUP, on_signal);
+    rs_diag *d = rs_diag_alloc();
+    if (!d) {
+        fputs("rotspring: error: out of memory\n", stderr);
+        return 3;
+    }
+    int status;
+    const char *cmd = argc > 1 ? argv[1] : NULL;
+    if (!cmd) {
+        fputs(usage_text, stderr);
+        status = RS_ERR_USAGE;
+    } else if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
+        fputs(usage_text, stdout);
+        status = RS_OK;
+    } else if (!strcmp(cmd, "version") || !strcmp(cmd, "--version")) {
+        printf("rotspring %s\n", RS_VERSION);
+        status = RS_OK;
+    } else if (!strcmp(cmd, "verify")) {
+        status = rs_cmd_verify(argc - 1, argv + 1, d);
+    } else if (!strcmp(cmd, "info")) {
+        status = rs_cmd_info(argc - 1, argv + 1, d);
+    } else {
+        status = rs_cli_usage_error(d, NULL, "unknown command \"%s\"", cmd);
+    }
+    rs_diag_print(d, stderr);
+    rs_diag_free(d);
+    if (fflush(stdout) != 0 && status == RS_OK) status = RS_ERR_IO;
+    return rs_status_exit_code(status);
+}

@@ -1,0 +1,63 @@
+/* rotating.c: closed-form end forces of a continuous spring spinning about an offset axis */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+
+#include "rs_formula.h"
+#include "rs_util.h"
+
+/* Taylor series in phi^2 (docs/theory.md eq. 2.6):
+ *   1 - x cot x = sum 2^(2n) |B_2n| x^(2n) / (2n)!
+ *   x / sin x - 1 = sum (2^(2n) - 2) |B_2n| x^(2n) / (2n)!
+ * five terms: the first neglected one is below 1e-15 relative at phi = 0.1. */
+void rs_rotating_coefficients_series(double phi, double *a, double *b)
+{
+    static const double ca[5] = {1.0 / 3.0, 1.0 / 45.0, 2.0 / 945.0, 1.0 / 4725.0, 2.0 / 93555.0};
+    static const double cb[5] = {1.0 / 6.0, 7.0 / 360.0, 31.0 / 15120.0, 127.0 / 604800.0,
+                                 73.0 / 3421440.0};
+    double p2 = phi * phi;
+    double sa = 0.0, sb = 0.0;
+    for (int n = 4; n >= 0; n--) { /* Horner in phi^2 */
+        sa = sa * p2 + ca[n];
+        sb = sb * p2 + cb[n];
+    }
+    *a = sa * p2;
+    *b = sb * p2;
+}
+
+void rs_rotating_coefficients_direct(double phi, double *a, double *b)
+{
+    *a = 1.0 - phi / tan(phi);
+    *b = phi / sin(phi) - 1.0;
+}
+
+void rs_rotating_coefficients(double phi, double *a, double *b)
+{
+    if (phi < RS_SERIES_PHI)
+        rs_rotating_coefficients_series(phi, a, b);
+    else
+        rs_rotating_coefficients_direct(phi, a, b);
+}
+
+/* docs/theory.md eq. 2.4-2.5:
+ *   C_a = k l - k (A z_a + B z_h),   C_h = k l + k (B z_a + A z_h). */
+int rs_rotating_end_forces(double k, double m_s, double l, double z_a, double z_h, double omega,
+                           double *c_adjusting, double *c_striking)
+{
+    double phi = fabs(omega) * sqrt(m_s / k);
+    if (!(phi < RS_PI)) return RS_CRITICAL;
+    double a, b;
+    rs_rotating_coefficients(phi, &a, &b);
+    double ca = k * l - k * (a * z_a + b * z_h);
+    double ch = k * l + k * (b * z_a + a * z_h);
+    if (!isfinite(ca) || !isfinite(ch)) return RS_CRITICAL; /* phi within rounding of pi */
+    *c_adjusting = ca;
+    *c_striking = ch;
+    return (ca < 0.0 || ch < 0.0) ? RS_LIFTOFF : RS_OK;
+}
+
+int rs_spring_end_forces(const rs_spring *s, double z_a, double omega, double *c_adjusting,
+                         double *c_striking)
+{
+    return rs_rotating_end_forces(s->rate, s->mass, rs_spring_precompression(s), z_a,
+                                  z_a + s->installed_length, omega, c_adjusting, c_striking);
+}

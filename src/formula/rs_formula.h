@@ -1,0 +1,67 @@
+/* rs_formula.h: helical spring closed forms: rate, mass, stress, rotating end forces */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_FORMULA_H
+#define RS_FORMULA_H
+
+/* A cylindrical helical compression spring with closed (dead) end coils.
+ * Geometry and material as the case file gives them, all SI. */
+typedef struct rs_spring {
+    char name[64];
+    double wire_d;           /* wire diameter d [m] */
+    double mean_d;           /* mean coil diameter D [m] */
+    double n_active;         /* active coils n_a [-] */
+    double n_dead;           /* closed coils at EACH end [-] */
+    double free_length;      /* unloaded length L_0 [m] */
+    double installed_length; /* length between the seats L [m] */
+    double youngs;           /* Young's modulus E [Pa] */
+    double poisson;          /* Poisson's ratio nu [-] */
+    double density;          /* wire density rho [kg/m^3] */
+    double rate;             /* rate k [N/m]: formula unless overridden */
+    double mass;             /* spring mass m_s [kg]: formula unless overridden */
+    int rate_given;          /* 1 when rate came from the case */
+    int mass_given;          /* 1 when mass came from the case */
+} rs_spring;
+
+/* Shear modulus G = E / (2 (1 + nu)) [Pa]. */
+double rs_spring_shear_modulus(const rs_spring *s);
+/* Textbook rate G d^4 / (8 D^3 n_a) [N/m] (theory 2.1). */
+double rs_spring_rate_formula(const rs_spring *s);
+/* Wire mass rho (pi d^2/4)(pi D)(n_a + 2 n_dead) [kg], pitch ignored. */
+double rs_spring_mass_formula(const rs_spring *s);
+/* Fill rate and mass from the formulas unless the case overrode them. */
+void rs_spring_derive(rs_spring *s);
+/* Solid length d (n_a + 2 n_dead): every coil touching, ends closed and ground [m]. */
+double rs_spring_solid_length(const rs_spring *s);
+/* Precompression l = L_0 - L [m]. */
+double rs_spring_precompression(const rs_spring *s);
+/* Spring index C = D / d and Wahl factor (4C - 1)/(4C - 4) + 0.615/C. */
+double rs_spring_index(const rs_spring *s);
+double rs_spring_wahl(const rs_spring *s);
+/* Corrected shear stress K_w 8 F D / (pi d^3) under axial force F [Pa]. */
+double rs_spring_shear_stress(const rs_spring *s, double force);
+/* Rotational critical speed omega_c = pi sqrt(k / m_s) [rad/s] (theory 2). */
+double rs_spring_critical_speed(const rs_spring *s);
+
+/* Coefficients A = 1 - phi/tan(phi), B = phi/sin(phi) - 1 of theory 2, by a
+ * series below phi = RS_SERIES_PHI (the direct form cancels there) and directly
+ * above.  phi must lie in [0, pi). */
+#define RS_SERIES_PHI 0.1
+void rs_rotating_coefficients(double phi, double *a, double *b);
+/* The same by one branch only, for tests of the switch-over. */
+void rs_rotating_coefficients_series(double phi, double *a, double *b);
+void rs_rotating_coefficients_direct(double phi, double *a, double *b);
+
+/* End forces of a rotating spring (theory 2): rate k [N/m], mass m_s [kg],
+ * precompression l [m], adjusting seat at signed z_a [m], striking seat at
+ * z_h = z_a + L [m], speed omega [rad/s] about the axis at z = 0.
+ * Writes the compressive forces on the adjusting and striking seats [N].
+ * Returns RS_OK; RS_CRITICAL (forces untouched) when omega >= omega_c;
+ * RS_LIFTOFF (forces written, at least one negative) when a seat would have
+ * to pull on the spring. */
+int rs_rotating_end_forces(double k, double m_s, double l, double z_a, double z_h, double omega,
+                           double *c_adjusting, double *c_striking);
+/* The same for a spring from the case: k, m_s, l and L from s. */
+int rs_spring_end_forces(const rs_spring *s, double z_a, double omega, double *c_adjusting,
+                         double *c_striking);
+
+#endif /* RS_FORMULA_H */

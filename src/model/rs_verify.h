@@ -1,0 +1,32 @@
+/* rs_verify.h: FE against closed form for every speed x offset of a spring */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_VERIFY_H
+#define RS_VERIFY_H
+
+#include "rs_model.h"
+
+/* One row of the comparison. */
+typedef struct rs_verify_row {
+    rs_model_kind model;
+    double omega;        /* [rad/s] */
+    double z_a, z_h;     /* seat positions [m] */
+    int fe_status;       /* RS_OK or RS_CRITICAL (FE values unset) */
+    int closed_status;   /* RS_OK, RS_LIFTOFF (values set) or RS_CRITICAL (unset) */
+    double fe_adjusting, fe_striking;         /* compressive seat forces, FE [N] */
+    double closed_adjusting, closed_striking; /* the same, closed form [N] */
+    double centrifugal;  /* total centrifugal load along z on the FE spring [N] */
+    rs_end_load fe_adjusting_load, fe_striking_load; /* full seat loads (helix) */
+    char note[200];      /* why a value is missing or suspicious; "" if none */
+} rs_verify_row;
+
+/* Run the FE model m over speeds x offsets and evaluate the closed form of s
+ * for the same points.  rows gets n_speed * n_offset entries (speed-major).
+ * Returns RS_OK or a failure of the sweep. */
+int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const double *omega,
+                  int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
+                  void *ctx, rs_diag *d);
+
+/* Relative difference (fe - closed)/closed, NAN when either is missing. */
+double rs_verify_rel_diff(double fe, double closed, int fe_ok, int closed_ok);
+
+#endif /* RS_VERIFY_H */

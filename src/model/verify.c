@@ -1,0 +1,60 @@
+/* verify.c: FE seat forces against the closed form, with physical refusals noted */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_verify.h"
+
+double rs_verify_rel_diff(double fe, double closed, int fe_ok, int closed_ok)
+{
+    if (!fe_ok || !closed_ok || closed == 0.0) return NAN;
+    return (fe - closed) / closed;
+}
+
+int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const double *omega,
+                  int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
+                  void *ctx, rs_diag *d)
+{
+    size_t n = (size_t)n_speed * (size_t)n_offset;
+    rs_model_point *pts = calloc(n ? n : 1, sizeof *pts);
+    if (!pts) return RS_ERR_NOMEM;
+    int status = rs_model_sweep(m, n_speed, omega, n_offset, z_a, pts, progress, ctx, d);
+    double omega_c = rs_spring_critical_speed(s);
+    for (size_t i = 0; status == RS_OK && i < n; i++) {
+        rs_verify_row *row = &rows[i];
+        const rs_model_point *pt = &pts[i];
+        memset(row, 0, sizeof *row);
+        row->model = m->kind;
+        row->omega = pt->omega;
+        row->z_a = pt->z_a;
+        row->z_h = pt->z_a + s->installed_length;
+        row->closed_status = rs_spring_end_forces(s, row->z_a, row->omega, &row->closed_adjusting,
+                                                  &row->closed_striking);
+        /* no FE number at or past the continuous critical speed either: the
+         * discrete model may still be definite there, but it is meaningless */
+        row->fe_status = (pt->status == RS_OK && row->closed_status != RS_CRITICAL) ? RS_OK : RS_CRITICAL;
+        if (row->fe_status == RS_OK) {
+            row->fe_adjusting = pt->c_adjusting;
+            row->fe_striking = pt->c_striking;
+            row->centrifugal = pt->centrifugal[2];
+            row->fe_adjusting_load = pt->adjusting;
+            row->fe_striking_load = pt->striking;
+        }
+        if (row->closed_status == RS_CRITICAL)
+            snprintf(row->note, sizeof row->note,
+                     "refused: at or past the critical speed %.6g rpm (phi >= pi)", omega_c / RS_RPM);
+        else if (pt->status == RS_CRITICAL)
+            snprintf(row->note, sizeof row->note,
+                     "refused: FE stiffness not positive definite (critical speed of the %s model, dof %d)",
+                     rs_model_kind_name(m->kind), pt->failed_dof);
+        else if (row->closed_status == RS_LIFTOFF || row->fe_adjusting < 0 || row->fe_striking < 0) {
+            const char *which = (row->closed_adjusting < 0 || row->fe_adjusting < 0) ? "adjusting" : "striking";
+            snprintf(row->note, sizeof row->note,
+                     "warning: %s seat lifts off (force < 0 means the seat would have to pull)", which);
+        }
+    }
+    free(pts);
+    return status;
+}

@@ -1,0 +1,66 @@
+/* diag.c: collect one-line diagnostics for the CLI to print */
+/* SPDX-License-Identifier: MIT */
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_util.h"
+
+rs_diag *rs_diag_alloc(void) { return calloc(1, sizeof(rs_diag)); }
+
+void rs_diag_free(rs_diag *d) { free(d); }
+
+static const char *severity_name(rs_severity sev)
+{
+    switch (sev) {
+    case RS_SEV_ERROR: return "error";
+    case RS_SEV_WARNING: return "warning";
+    default: return "note";
+    }
+}
+
+void rs_diag_add(rs_diag *d, rs_severity sev, const char *file, int line, const char *setting,
+                 const char *fmt, ...)
+{
+    if (!d) return;
+    if (sev == RS_SEV_ERROR) d->n_errors++;
+    if (sev == RS_SEV_WARNING) d->n_warnings++;
+    if (d->n >= RS_DIAG_MAX) {
+        d->n_dropped++;
+        return;
+    }
+    char *out = d->text[d->n];
+    size_t cap = RS_DIAG_LEN;
+    int w;
+    if (line > 0)
+        w = snprintf(out, cap, "%s:%d: %s: ", file ? file : "rotspring", line, severity_name(sev));
+    else
+        w = snprintf(out, cap, "%s: %s: ", file ? file : "rotspring", severity_name(sev));
+    size_t used = (w < 0) ? 0 : ((size_t)w < cap ? (size_t)w : cap - 1);
+    if (setting && *setting && used < cap) {
+        w = snprintf(out + used, cap - used, "%s: ", setting);
+        used += (w < 0) ? 0 : ((size_t)w < cap - used ? (size_t)w : cap - used - 1);
+    }
+    if (used < cap) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(out + used, cap - used, fmt, ap);
+        va_end(ap);
+    }
+    /* one line per problem, whatever the arguments contained */
+    for (char *c = out; *c; c++)
+        if (*c == '\n' || *c == '\r') *c = ' ';
+    d->severity[d->n] = sev;
+    d->n++;
+}
+
+void rs_diag_print(rs_diag *d, FILE *f)
+{
+    if (!d) return;
+    for (int i = 0; i < d->n; i++) fprintf(f, "%s\n", d->text[i]);
+    if (d->n_dropped > 0) fprintf(f, "rotspring: note: %d further messages not shown\n", d->n_dropped);
+    d->n = 0;
+    d->n_dropped = 0;
+}
+
+int rs_diag_full(const rs_diag *d) { return d && d->n_errors >= RS_DIAG_ERROR_LIMIT; }

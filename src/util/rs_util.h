@@ -1,0 +1,129 @@
+/* rs_util.h: status codes, diagnostics, unit conversion and atomic output files */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_UTIL_H
+#define RS_UTIL_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+/* ---- status codes -------------------------------------------------------
+ * 0 is success, positive values are normal outcomes worth reporting,
+ * negative values are failures.  X(name, value, exit code, message).     */
+#define RS_STATUS_LIST(X)                                                        \
+    X(RS_OK, 0, 0, "success")                                                    \
+    X(RS_CRITICAL, 1, 5, "at or past the rotational critical speed")             \
+    X(RS_LIFTOFF, 2, 5, "a seat lifts off (the spring would pull on it)")        \
+    X(RS_NO_TRIP, 3, 5, "the plungers do not trip within the simulated range")  \
+    X(RS_ERR_INPUT, -1, 1, "bad case or mesh input")                             \
+    X(RS_ERR_USAGE, -2, 2, "bad command-line usage")                             \
+    X(RS_ERR_NUMERIC, -3, 3, "numerical failure")                                \
+    X(RS_ERR_IO, -4, 4, "input/output error")                                    \
+    X(RS_ERR_NOMEM, -5, 3, "out of memory")                                      \
+    X(RS_ERR_PHYSICS, -6, 5, "physically impossible request")
+
+enum rs_status {
+#define RS_STATUS_ENUM(name, value, exit_code, text) name = value,
+    RS_STATUS_LIST(RS_STATUS_ENUM)
+#undef RS_STATUS_ENUM
+};
+
+/* Message for a status code ("unknown status" for anything else). */
+const char *rs_strerror(int status);
+/* Process exit code the CLI uses for a status (0 ok, 1 input, 2 usage,
+ * 3 numerical, 4 I/O, 5 physics refusal). */
+int rs_status_exit_code(int status);
+
+/* ---- diagnostics --------------------------------------------------------
+ * Collects one-line messages "FILE:LINE: error: SETTING: TEXT".  Library
+ * code appends, the CLI prints.  At most RS_DIAG_MAX messages are kept;
+ * later ones are counted but dropped.                                     */
+#define RS_DIAG_MAX 64
+#define RS_DIAG_LEN 512
+#define RS_DIAG_ERROR_LIMIT 20 /* stop collecting input errors past this */
+
+typedef enum { RS_SEV_NOTE, RS_SEV_WARNING, RS_SEV_ERROR } rs_severity;
+
+typedef struct rs_diag {
+    int n;                              /* messages kept */
+    int n_dropped;                      /* messages past RS_DIAG_MAX */
+    int n_errors;                       /* errors, kept or dropped */
+    int n_warnings;                     /* warnings, kept or dropped */
+    rs_severity severity[RS_DIAG_MAX];  /* per kept message */
+    char text[RS_DIAG_MAX][RS_DIAG_LEN];/* formatted lines, no newline */
+} rs_diag;
+
+/* A new, empty collector; free it with rs_diag_free.  NULL if out of memory. */
+rs_diag *rs_diag_alloc(void);
+void rs_diag_free(rs_diag *d); /* accepts NULL */
+/* Append a message.  file may be NULL (then "rotspring" is used), line <= 0
+ * omits the line, setting may be NULL.  fmt is printf-style. */
+void rs_diag_add(rs_diag *d, rs_severity sev, const char *file, int line, const char *setting,
+                 const char *fmt, ...) __attribute__((format(printf, 6, 7)));
+#define rs_diag_error(d, file, line, setting, ...) \
+    rs_diag_add((d), RS_SEV_ERROR, (file), (line), (setting), __VA_ARGS__)
+#define rs_diag_warning(d, file, line, setting, ...) \
+    rs_diag_add((d), RS_SEV_WARNING, (file), (line), (setting), __VA_ARGS__)
+/* Print every kept message to f, one per line, then clear the collector. */
+void rs_diag_print(rs_diag *d, FILE *f);
+/* True when enough errors were collected that input checking should stop. */
+int rs_diag_full(const rs_diag *d);
+
+/* ---- units --------------------------------------------------------------
+ * Quantities are SI inside.  At the edges a value may be a string with a
+ * unit, e.g. "1.6 mm", "206 GPa", "7850 kg/m^3", "3300 rpm", "4.7 N/mm".
+ * Units are products and quotients of symbols with optional SI prefixes and
+ * integer powers: "kg/m^3", "N*mm", "rad/s^2", "rpm/s".                    */
+typedef enum {
+    RS_DIM_NONE,          /* dimensionless                 */
+    RS_DIM_LENGTH,        /* m                             */
+    RS_DIM_MASS,          /* kg                            */
+    RS_DIM_TIME,          /* s                             */
+    RS_DIM_FORCE,         /* N                             */
+    RS_DIM_PRESSURE,      /* Pa                            */
+    RS_DIM_DENSITY,       /* kg/m^3                        */
+    RS_DIM_STIFFNESS,     /* N/m                           */
+    RS_DIM_ANGULAR_SPEED, /* rad/s                         */
+    RS_DIM_ANGULAR_ACCEL, /* rad/s^2                       */
+    RS_DIM_COUNT
+} rs_dim;
+
+/* SI unit name of a dimension ("m", "kg/m^3", ...; "" for RS_DIM_NONE). */
+const char *rs_dim_si_unit(rs_dim dim);
+/* A few units a user might write, for error messages ("m, mm, in"). */
+const char *rs_dim_examples(rs_dim dim);
+/* Parse "NUMBER [UNIT]" into SI.  A missing unit means SI.  Returns RS_OK,
+ * or RS_ERR_INPUT with a short reason in why (e.g. "unknown unit 'mmm'",
+ * "'N' is a force, expected a length"); non-finite numbers are rejected. */
+int rs_unit_parse(const char *text, rs_dim dim, double *si, char *why, size_t why_len);
+
+#define RS_PI 3.14159265358979323846
+#define RS_RPM (2.0 * RS_PI / 60.0) /* rad/s per rpm */
+
+/* ---- atomic output files -----------------------------------------------
+ * Output goes to a temporary file in the destination folder and is renamed
+ * over the destination only on success, so a failed or interrupted run never
+ * leaves a half-written file or destroys an earlier one.                   */
+typedef struct rs_outfile {
+    FILE *f;          /* write here */
+    char path[4096];  /* final destination */
+    char tmp[4200];   /* temporary file beside it */
+} rs_outfile;
+
+/* Open a temporary file beside path.  RS_OK or RS_ERR_IO (message in d). */
+int rs_outfile_open(rs_outfile *o, const char *path, rs_diag *d);
+/* Flush, close and rename over the destination.  RS_OK or RS_ERR_IO.  With
+ * o->f already closed (set to NULL), only renames: for files that another
+ * program (gnuplot) wrote to o->tmp. */
+int rs_outfile_commit(rs_outfile *o, rs_diag *d);
+/* Close and delete the temporary file (safe after a failed open). */
+void rs_outfile_abort(rs_outfile *o);
+/* Remove every temporary file still open (called from a signal handler). */
+void rs_outfile_abort_all(void);
+
+/* ---- small helpers ------------------------------------------------------ */
+/* Levenshtein distance, for "did you mean" suggestions. */
+int rs_edit_distance(const char *a, const char *b);
+/* Format x with %.17g into buf (round-trips); "" when x is not finite. */
+const char *rs_fmt_g17(char *buf, size_t len, double x);
+
+#endif /* RS_UTIL_H */

@@ -1,0 +1,14 @@
+# One Check suite per module: tests/test_<module>.c, each run by CTest.
+add_library(rs_test_support STATIC rs_test.c)
+target_include_directories(rs_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(rs_test_support PUBLIC rotspring_core PkgConfig::CHECK)
+
+set(RS_TEST_ENV "CK_DEFAULT_TIMEOUT=120;RS_SOURCE_DIR=${PROJECT_SOURCE_DIR};RS_BINARY=$<TARGET_FILE:rotspring>")
+file(GLOB suites CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
+foreach(file ${suites})
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file})
+  target_link_libraries(${name} PRIVATE rs_test_support)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${RS_TEST_ENV}")
+endforeach()
