@@ -30,10 +30,13 @@ int rs_cfg_open(rs_reader *r, config_t *cfg)
     if (config_read_file(cfg, r->path) == CONFIG_TRUE) return RS_OK;
     if (config_error_type(cfg) == CONFIG_ERR_FILE_IO)
         rs_diag_error(r->diag, r->path, 0, NULL, "cannot read the case file (missing or unreadable)");
-    else
+    else {
+        const char *text = config_error_text(cfg);
+        const char *hint = strstr(text, "array") ? " (an array [...] holds one type; use a list (...) to mix)"
+                                                 : " (libconfig syntax: name = value;)";
         rs_diag_error(r->diag, config_error_file(cfg) ? config_error_file(cfg) : r->path,
-                      config_error_line(cfg), NULL, "%s (libconfig syntax: name = value;)",
-                      config_error_text(cfg));
+                      config_error_line(cfg), NULL, "%s%s", text, hint);
+    }
     config_destroy(cfg);
     return RS_ERR_INPUT;
 }

@@ -200,8 +200,14 @@ int rs_unit_parse(const char *text, rs_dim dim, double *si, char *why, size_t wh
     const char *c = s;
     if (*c == '+' || *c == '-') c++;
     if (!(isdigit((unsigned char)*c) || (*c == '.' && isdigit((unsigned char)c[1])))) {
-        snprintf(why, why_len, "expected a number with a unit, e.g. \"1.5 %s\"",
-                 dim == RS_DIM_NONE ? "" : dim_table[dim].si);
+        if (dim == RS_DIM_NONE)
+            snprintf(why, why_len, "expected a plain number");
+        else
+            snprintf(why, why_len, "expected a number with a unit, e.g. \"1.5 %s\"", dim_table[dim].si);
+        return RS_ERR_INPUT;
+    }
+    if (c[0] == '0' && (c[1] == 'x' || c[1] == 'X')) {
+        snprintf(why, why_len, "expected a decimal number");
         return RS_ERR_INPUT;
     }
     char *end;

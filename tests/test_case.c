@@ -1,0 +1,145 @@
+/* test_case.c: case files: the shipped cases load; every bad case gives its exact message */
+/* SPDX-License-Identifier: MIT */
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_case.h"
+#include "rs_test.h"
+
+START_TEST(shipped_cases_load)
+{
+    rs_diag *d = rs_diag_alloc();
+    rs_case c;
+    ck_assert_int_eq(rs_case_load(rs_test_source_path("cases/inner.cfg"), &c, d), RS_OK);
+    ck_assert_int_eq(d->n, 0);
+    ck_assert_rel(c.spring.wire_d, 1.6e-3, 1e-15);
+    ck_assert_rel(c.spring.youngs, 206e9, 1e-15);
+    ck_assert_int_eq(c.n_speeds, 13);
+    ck_assert_rel(c.speeds[12], 6000 * RS_RPM, 1e-15);
+    ck_assert_rel(c.speeds[6], 3000 * RS_RPM, 1e-15);
+    ck_assert_int_eq(c.n_offsets, 3);
+    ck_assert_rel(c.offsets[0], -0.017, 1e-15);
+    ck_assert_int_eq(c.fe.model, RS_MODEL_BAR);
+    ck_assert_int_eq(c.fe.elements, 64);
+    ck_assert(!c.spring.rate_given && !c.spring.mass_given);
+    rs_case_free(&c);
+    ck_assert_int_eq(rs_case_load(rs_test_source_path("cases/outer.cfg"), &c, d), RS_OK);
+    rs_case_free(&c);
+    rs_diag_free(d);
+}
+END_TEST
+
+START_TEST(overrides_and_lists)
+{
+    const char *dir = rs_test_tmpdir();
+    char path[512];
+    snprintf(path, sizeof path, "%s/o.cfg", dir);
+    FILE *f = fopen(path, "w");
+    fputs("spring = { wire_diameter = 0.0016; mean_diameter = \"12 mm\"; active_coils = 8;\n"
+          "  free_length = \"40 mm\"; installed_length = \"34 mm\"; rate = \"4.7 N/mm\"; mass = \"5.95 g\";\n"
+          "  material = { youngs_modulus = 206e9; poisson_ratio = 0.3; density = 7850; }; };\n"
+          "rotation = { speeds = (\"0 rpm\", \"3300 rpm\", 100.0); };\n", f);
+    fclose(f);
+    rs_diag *d = rs_diag_alloc();
+    rs_case c;
+    ck_assert_int_eq(rs_case_load(path, &c, d), RS_OK);
+    ck_assert(c.spring.rate_given && c.spring.mass_given);
+    ck_assert_rel(c.spring.rate, 4700, 1e-15);
+    ck_assert_rel(c.spring.mass, 5.95e-3, 1e-15);
+    ck_assert_rel(c.spring.n_dead, 1.0, 0); /* default */
+    ck_assert_int_eq(c.n_speeds, 3);
+    ck_assert_rel(c.speeds[1], 3300 * RS_RPM, 1e-15);
+    ck_assert_rel(c.speeds[2], 100.0, 0);
+    ck_assert_int_eq(c.n_offsets, 1); /* default: axis at the adjusting end */
+    ck_assert(c.offsets[0] == 0.0);
+    rs_case_free(&c);
+    rs_diag_free(d);
+}
+END_TEST
+
+/* tests/data/bad_NAME.cfg must give the line in bad_NAME.err (FILE = path). */
+START_TEST(bad_cases_give_their_message)
+{
+    const char *data = rs_test_source_path("tests/data");
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", data);
+    DIR *dp = opendir(dir);
+    ck_assert_ptr_nonnull(dp);
+    struct dirent *e;
+    int n = 0;
+    while ((e = readdir(dp))) {
+        size_t len = strlen(e->d_name);
+        if (strncmp(e->d_name, "bad_", 4) || len < 5 || strcmp(e->d_name + len - 4, ".cfg")) continue;
+        char cfg[4400], err[4400], want[1024] = "", line[5500];
+        snprintf(cfg, sizeof cfg, "%s/%s", dir, e->d_name);
+        snprintf(err, sizeof err, "%s/%.*s.err", dir, (int)(len - 4), e->d_name);
+        FILE *f = fopen(err, "r");
+        ck_assert_msg(f != NULL, "%s has no .err file", e->d_name);
+        ck_assert(fgets(want, sizeof want, f));
+        fclose(f);
+        want[strcspn(want, "\n")] = '\0';
+        const char *tail = strstr(want, "FILE");
+        ck_assert_ptr_nonnull(tail);
+        snprintf(line, sizeof line, "%s%s", cfg, tail + 4);
+        rs_diag *d = rs_diag_alloc();
+        rs_case c;
+        ck_assert_int_eq(rs_case_load(cfg, &c, d), RS_ERR_INPUT);
+        ck_assert_msg(d->n >= 1 && strcmp(d->text[0], line) == 0, "%s:\n  got  %s\n  want %s", e->d_name,
+                      d->n ? d->text[0] : "(nothing)", line);
+        rs_diag_free(d);
+        n++;
+    }
+    closedir(dp);
+    ck_assert_int_ge(n, 15);
+}
+END_TEST
+
+START_TEST(missing_file)
+{
+    rs_diag *d = rs_diag_alloc();
+    rs_case c;
+    ck_assert_int_eq(rs_case_load("/no/such/case.cfg", &c, d), RS_ERR_INPUT);
+    ck_assert_str_eq(d->text[0], "/no/such/case.cfg: error: cannot read the case file (missing or unreadable)");
+    rs_diag_free(d);
+}
+END_TEST
+
+START_TEST(many_errors_reported_at_once)
+{
+    const char *dir = rs_test_tmpdir();
+    char path[512];
+    snprintf(path, sizeof path, "%s/m.cfg", dir);
+    FILE *f = fopen(path, "w");
+    fputs("spring = { wire_diameter = -1; mean_diameter = \"12 kg\"; active_coils = 0;\n"
+          "  free_length = \"40 mm\"; installed_length = \"34 mm\"; colour = \"red\";\n"
+          "  material = { youngs_modulus = 206e9; poisson_ratio = 0.3; }; };\n", f);
+    fclose(f);
+    rs_diag *d = rs_diag_alloc();
+    rs_case c;
+    ck_assert_int_eq(rs_case_load(path, &c, d), RS_ERR_INPUT);
+    /* unknown colour, mass unit of mean_diameter, missing density, missing rotation */
+    ck_assert_int_ge(d->n_errors, 4);
+    int seen_density = 0, seen_rotation = 0;
+    for (int i = 0; i < d->n; i++) {
+        seen_density |= strstr(d->text[i], "spring.material.density: missing required setting") != NULL;
+        seen_rotation |= strstr(d->text[i], "rotation: missing required group") != NULL;
+    }
+    ck_assert(seen_density && seen_rotation);
+    rs_diag_free(d);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("case");
+    TCase *tc = tcase_create("load");
+    tcase_add_test(tc, shipped_cases_load);
+    tcase_add_test(tc, overrides_and_lists);
+    tcase_add_test(tc, missing_file);
+    tcase_add_test(tc, many_errors_reported_at_once);
+    tcase_add_test(tc, bad_cases_give_their_message);
+    suite_add_tcase(s, tc);
+    return rs_test_main(s);
+}

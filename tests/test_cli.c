@@ -1,0 +1,143 @@
+/* test_cli.c: the rotspring binary: exit codes, messages, no output left behind, CSV columns */
+/* SPDX-License-Identifier: MIT */
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_test.h"
+
+START_TEST(bad_cases_exit_1_without_output)
+{
+    const char *data = rs_test_source_path("tests/data");
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", data);
+    DIR *dp = opendir(dir);
+    ck_assert_ptr_nonnull(dp);
+    struct dirent *e;
+    int n = 0;
+    while ((e = readdir(dp))) {
+        size_t len = strlen(e->d_name);
+        if (strncmp(e->d_name, "bad_", 4) || len < 5 || strcmp(e->d_name + len - 4, ".cfg")) continue;
+        char cfg[4400], csv[512], plot[512];
+        snprintf(cfg, sizeof cfg, "%s/%s", dir, e->d_name);
+        const char *out = rs_test_tmpdir();
+        snprintf(csv, sizeof csv, "%s/out.csv", out);
+        snprintf(plot, sizeof plot, "%s/out.png", out);
+        const char *args[] = {"verify", cfg, "--csv", csv, "--plot", plot, NULL};
+        char *err = NULL;
+        int code = rs_test_run_cli(args, NULL, &err);
+        ck_assert_msg(code == 1, "%s: exit %d", e->d_name, code);
+        ck_assert_msg(err && strstr(err, cfg) && strstr(err, ": error: "), "%s: stderr \"%s\"", e->d_name, err);
+        ck_assert_msg(rs_test_dir_entries(out) == 0, "%s left output behind", e->d_name);
+        free(err);
+        n++;
+    }
+    closedir(dp);
+    ck_assert_int_ge(n, 15);
+}
+END_TEST
+
+START_TEST(usage_errors_exit_2)
+{
+    const char *inner = rs_test_source_path("cases/inner.cfg");
+    char path[4096];
+    snprintf(path, sizeof path, "%s", inner);
+    const char *cases[][6] = {
+        {"frobnicate", NULL},
+        {"verify", NULL},
+        {"verify", path, "--elements", "0", NULL},
+        {"verify", path, "--elements", "12x", NULL},
+        {"verify", path, "--model", "beam", NULL},
+        {"verify", path, "--plot", "fig.gif", NULL},
+        {"verify", path, "--wat", NULL},
+        {"verify", path, "--csv", NULL},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char *err = NULL;
+        int code = rs_test_run_cli(cases[i], NULL, &err);
+        ck_assert_msg(code == 2, "case %zu: exit %d (%s)", i, code, err);
+        ck_assert_msg(err && strstr(err, "error"), "case %zu: no error message", i);
+        free(err);
+    }
+    const char *missing[] = {"verify", "/no/such.cfg", NULL};
+    ck_assert_int_eq(rs_test_run_cli(missing, NULL, NULL), 1);
+    const char *help[] = {"help", NULL};
+    char *out = NULL;
+    ck_assert_int_eq(rs_test_run_cli(help, &out, NULL), 0);
+    ck_assert_ptr_nonnull(strstr(out, "exit codes"));
+    free(out);
+}
+END_TEST
+
+START_TEST(verify_writes_csv_columns)
+{
+    const char *inner = rs_test_source_path("cases/inner.cfg");
+    char path[4096], csv[512];
+    snprintf(path, sizeof path, "%s", inner);
+    const char *dir = rs_test_tmpdir();
+    snprintf(csv, sizeof csv, "%s/v.csv", dir);
+    const char *args[] = {"verify", path, "--model", "all", "--elements", "32", "--csv", csv, NULL};
+    char *out = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, &out, NULL), 0);
+    ck_assert_ptr_nonnull(strstr(out, "formula C_a"));
+    free(out);
+    FILE *f = fopen(csv, "r");
+    ck_assert_ptr_nonnull(f);
+    char line[2048];
+    ck_assert(fgets(line, sizeof line, f));
+    ck_assert_ptr_nonnull(strstr(line, "model,speed_rpm,z_a_m,z_h_m,fe_adjusting_N,fe_striking_N,"
+                                       "closed_adjusting_N,closed_striking_N"));
+    int rows = 0, chain = 0;
+    while (fgets(line, sizeof line, f)) {
+        rows++;
+        chain += strncmp(line, "chain,", 6) == 0;
+        ck_assert_msg(!strstr(line, "nan") && !strstr(line, "inf"), "non-finite value: %s", line);
+    }
+    fclose(f);
+    ck_assert_int_eq(rows, 2 * 13 * 3);
+    ck_assert_int_eq(chain, 13 * 3);
+}
+END_TEST
+
+START_TEST(past_critical_rows_refused)
+{
+    const char *dir = rs_test_tmpdir();
+    char cfg[512], csv[512];
+    snprintf(cfg, sizeof cfg, "%s/fast.cfg", dir);
+    snprintf(csv, sizeof csv, "%s/fast.csv", dir);
+    FILE *f = fopen(cfg, "w");
+    fputs("spring = { wire_diameter = \"1.6 mm\"; mean_diameter = \"12 mm\"; active_coils = 8;\n"
+          "  free_length = \"40 mm\"; installed_length = \"34 mm\";\n"
+          "  material = { youngs_modulus = \"206 GPa\"; poisson_ratio = 0.3; density = \"7850 kg/m^3\"; }; };\n"
+          "rotation = { speeds = [\"3000 rpm\", \"30000 rpm\"]; adjusting_end_positions = [\"0 mm\"]; };\n",
+          f);
+    fclose(f);
+    const char *args[] = {"verify", cfg, "--csv", csv, NULL};
+    char *err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 0);
+    ck_assert_ptr_nonnull(strstr(err, "warning"));
+    free(err);
+    f = fopen(csv, "r");
+    char line[2048];
+    ck_assert(fgets(line, sizeof line, f) && fgets(line, sizeof line, f));
+    ck_assert_ptr_null(strstr(line, "refused"));
+    ck_assert(fgets(line, sizeof line, f));
+    /* no numbers past the critical speed, and the note says why */
+    ck_assert_ptr_nonnull(strstr(line, ",,,,,,,,\"refused: at or past the critical speed"));
+    fclose(f);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("cli");
+    TCase *tc = tcase_create("cli");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, bad_cases_exit_1_without_output);
+    tcase_add_test(tc, usage_errors_exit_2);
+    tcase_add_test(tc, verify_writes_csv_columns);
+    tcase_add_test(tc, past_critical_rows_refused);
+    suite_add_tcase(s, tc);
+    return rs_test_main(s);
+}

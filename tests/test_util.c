@@ -1,0 +1,142 @@
+/* test_util.c: unit parsing, diagnostics, atomic output files */
+/* SPDX-License-Identifier: MIT */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_test.h"
+#include "rs_util.h"
+
+static double parse_ok(const char *text, rs_dim dim)
+{
+    double v = -1;
+    char why[256];
+    int st = rs_unit_parse(text, dim, &v, why, sizeof why);
+    ck_assert_msg(st == RS_OK, "\"%s\" refused: %s", text, why);
+    return v;
+}
+
+START_TEST(units_convert)
+{
+    /* conversion factors from the SI brochure / NIST SP 811 */
+    ck_assert_rel(parse_ok("1.6 mm", RS_DIM_LENGTH), 1.6e-3, 1e-15);
+    ck_assert_rel(parse_ok("206 GPa", RS_DIM_PRESSURE), 206e9, 1e-15);
+    ck_assert_rel(parse_ok("7850 kg/m^3", RS_DIM_DENSITY), 7850.0, 1e-15);
+    ck_assert_rel(parse_ok("7.85 g/cm^3", RS_DIM_DENSITY), 7850.0, 1e-14);
+    ck_assert_rel(parse_ok("3000 rpm", RS_DIM_ANGULAR_SPEED), 100.0 * RS_PI, 1e-15);
+    ck_assert_rel(parse_ok("50 Hz", RS_DIM_ANGULAR_SPEED), 100.0 * RS_PI, 1e-15);
+    ck_assert_rel(parse_ok("4.7 N/mm", RS_DIM_STIFFNESS), 4700.0, 1e-15);
+    ck_assert_rel(parse_ok("5.95 g", RS_DIM_MASS), 5.95e-3, 1e-15);
+    ck_assert_rel(parse_ok("20 rad/s^2", RS_DIM_ANGULAR_ACCEL), 20.0, 1e-15);
+    ck_assert_rel(parse_ok("60 rpm/s", RS_DIM_ANGULAR_ACCEL), 2.0 * RS_PI, 1e-15);
+    ck_assert_rel(parse_ok("1 in", RS_DIM_LENGTH), 0.0254, 1e-15);
+    ck_assert_rel(parse_ok("1 lbf/in", RS_DIM_STIFFNESS), 4.4482216152605 / 0.0254, 1e-14);
+    ck_assert_rel(parse_ok("2 \xc2\xb5m", RS_DIM_LENGTH), 2e-6, 1e-15);
+    ck_assert_rel(parse_ok("  0.5  ", RS_DIM_LENGTH), 0.5, 0);  /* plain number = SI */
+    ck_assert_rel(parse_ok("-17 mm", RS_DIM_LENGTH), -0.017, 1e-15);
+    ck_assert_rel(parse_ok("1e-3 m", RS_DIM_LENGTH), 1e-3, 1e-15);
+}
+END_TEST
+
+static void parse_bad(const char *text, rs_dim dim, const char *why_part)
+{
+    double v = 42;
+    char why[256];
+    int st = rs_unit_parse(text, dim, &v, why, sizeof why);
+    ck_assert_msg(st == RS_ERR_INPUT, "\"%s\" accepted", text);
+    ck_assert_msg(strstr(why, why_part), "\"%s\": reason \"%s\" lacks \"%s\"", text, why, why_part);
+    ck_assert(v == 42); /* untouched on failure */
+}
+
+START_TEST(units_refuse)
+{
+    parse_bad("1.6 N", RS_DIM_LENGTH, "is a force, expected a length");
+    parse_bad("12 mmm", RS_DIM_LENGTH, "unknown unit 'mmm'");
+    parse_bad("nan mm", RS_DIM_LENGTH, "expected a number");
+    parse_bad("inf mm", RS_DIM_LENGTH, "expected a number");
+    parse_bad("0x10 mm", RS_DIM_LENGTH, "decimal");
+    parse_bad("1e400 m", RS_DIM_LENGTH, "out of range");
+    parse_bad("", RS_DIM_LENGTH, "expected a number");
+    parse_bad("mm", RS_DIM_LENGTH, "expected a number");
+    parse_bad("3 kg/", RS_DIM_DENSITY, "operator");
+    parse_bad("3 /m", RS_DIM_DENSITY, "misplaced");
+    parse_bad("3 m^x", RS_DIM_LENGTH, "bad power");
+    parse_bad("1 kN*m/rad", RS_DIM_STIFFNESS, "expected a spring rate");
+    parse_bad("8 coils", RS_DIM_NONE, "unknown unit");
+}
+END_TEST
+
+START_TEST(diag_format)
+{
+    rs_diag *d = rs_diag_alloc();
+    rs_diag_error(d, "a.cfg", 14, "spring.wire_diameter", "must be positive (got \"%s\")", "-1.2 mm");
+    rs_diag_warning(d, "a.cfg", 0, NULL, "two\nlines");
+    ck_assert_str_eq(d->text[0], "a.cfg:14: error: spring.wire_diameter: must be positive (got \"-1.2 mm\")");
+    ck_assert_str_eq(d->text[1], "a.cfg: warning: two lines");
+    ck_assert_int_eq(d->n_errors, 1);
+    for (int i = 0; i < RS_DIAG_MAX + 5; i++) rs_diag_error(d, "x", 1, NULL, "e%d", i);
+    ck_assert_int_eq(d->n, RS_DIAG_MAX);
+    ck_assert(rs_diag_full(d));
+    rs_diag_free(d);
+    ck_assert_int_eq(rs_edit_distance("wire_diamter", "wire_diameter"), 1);
+    ck_assert_int_eq(rs_edit_distance("", "abc"), 3);
+    ck_assert_str_eq(rs_strerror(RS_CRITICAL), "at or past the rotational critical speed");
+    ck_assert_int_eq(rs_status_exit_code(RS_ERR_INPUT), 1);
+    ck_assert_int_eq(rs_status_exit_code(RS_ERR_USAGE), 2);
+    ck_assert_int_eq(rs_status_exit_code(RS_ERR_IO), 4);
+}
+END_TEST
+
+static char *read_all(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return NULL;
+    static char buf[256];
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    buf[n] = '\0';
+    fclose(f);
+    return buf;
+}
+
+START_TEST(outfile_atomic)
+{
+    char path[512];
+    const char *dir = rs_test_tmpdir();
+    snprintf(path, sizeof path, "%s/sub/out.csv", dir);
+    rs_diag *d = rs_diag_alloc();
+    rs_outfile o;
+    ck_assert_int_eq(rs_outfile_open(&o, path, d), RS_OK);
+    fputs("first\n", o.f);
+    ck_assert(!rs_test_exists(path)); /* nothing visible before commit */
+    ck_assert_int_eq(rs_outfile_commit(&o, d), RS_OK);
+    ck_assert_str_eq(read_all(path), "first\n");
+    /* a failed second run leaves the first output intact and no temporary */
+    ck_assert_int_eq(rs_outfile_open(&o, path, d), RS_OK);
+    fputs("second, half-writ", o.f);
+    rs_outfile_abort(&o);
+    ck_assert_str_eq(read_all(path), "first\n");
+    char sub[512];
+    snprintf(sub, sizeof sub, "%s/sub", dir);
+    ck_assert_int_eq(rs_test_dir_entries(sub), 1);
+    /* an unwritable destination is an I/O error with a message */
+    ck_assert_int_eq(rs_outfile_open(&o, "/proc/no/such/dir/x.csv", d), RS_ERR_IO);
+    ck_assert_int_eq(d->n_errors, 1);
+    rs_diag_free(d);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("util");
+    TCase *tc = tcase_create("units");
+    tcase_add_test(tc, units_convert);
+    tcase_add_test(tc, units_refuse);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("diag");
+    tcase_add_test(tc, diag_format);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("outfile");
+    tcase_add_test(tc, outfile_atomic);
+    suite_add_tcase(s, tc);
+    return rs_test_main(s);
+}
