@@ -18,10 +18,9 @@ void rs_verify_print(FILE *f, const rs_case *c, const rs_verify_row *rows, int n
     const rs_spring *s = &c->spring;
     if (n < 1) return;
     rs_model_kind kind = rows[0].model;
-    fprintf(f, "\n%s spring \"%s\": %s model", kind == RS_MODEL_HELIX ? "Helix" : "1D", s->name,
-            rs_model_kind_name(kind));
+    fprintf(f, "\nSpring \"%s\", %s model", s->name, rs_model_kind_name(kind));
     if (kind != RS_MODEL_HELIX)
-        fprintf(f, ", %d elements, %s mass\n", elements,
+        fprintf(f, " (%d elements, %s mass)\n", elements,
                 kind == RS_MODEL_CHAIN || c->fe.mass == RS_MASS_LUMPED ? "lumped" : "consistent");
     else
         fprintf(f, "\n");
@@ -44,9 +43,9 @@ void rs_verify_print(FILE *f, const rs_case *c, const rs_verify_row *rows, int n
         fputc(' ', f);
         cell(f, r->closed_striking, cl, "%*.6f", 11);
         fputs(" | ", f);
-        cell(f, 100 * rs_verify_rel_diff(r->fe_adjusting, r->closed_adjusting, fe, cl), 1, "%*.4f", 9);
+        cell(f, 100 * rs_verify_rel_diff(r->fe_adjusting, r->closed_adjusting, fe, cl), 1, "%*.2e", 9);
         fputc(' ', f);
-        cell(f, 100 * rs_verify_rel_diff(r->fe_striking, r->closed_striking, fe, cl), 1, "%*.4f", 9);
+        cell(f, 100 * rs_verify_rel_diff(r->fe_striking, r->closed_striking, fe, cl), 1, "%*.2e", 9);
         fprintf(f, "  %s\n", r->note);
     }
 }

@@ -1,0 +1,71 @@
+/* rs_elem.h: 12-dof 3D Timoshenko beam of circular wire section: stiffness, mass, spin softening */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_ELEM_H
+#define RS_ELEM_H
+
+/* Element dofs, local or global, in this order (docs/helix.md 3):
+ *   node 1: u_x u_y u_z r_x r_y r_z   (0..5)
+ *   node 2: u_x u_y u_z r_x r_y r_z   (6..11)
+ * Every 12 x 12 matrix is row-major, k[12 * i + j]. */
+#define RS_BEAM_NDOF 12
+
+/* Section and material of a beam. */
+typedef struct rs_section {
+    double youngs;  /* E [Pa] */
+    double shear;   /* G = E / (2 (1 + nu)) [Pa] */
+    double density; /* rho [kg/m^3] */
+    double area;    /* A [m^2] */
+    double inertia; /* I = I_y = I_z, second moment of area [m^4] */
+    double polar;   /* J, torsion constant (= polar moment for a circle) [m^4] */
+    double kappa;   /* Timoshenko shear coefficient [-] */
+} rs_section;
+
+/* Solid circular wire of diameter wire_d [m]:  A = pi d^2/4, I = pi d^4/64,
+ * J = pi d^4/32, kappa = 6 (1 + nu) / (7 + 6 nu) (Cowper 1966, eq. H6 of
+ * docs/helix.md), G = E / (2 (1 + nu)). */
+void rs_section_circle(double wire_d, double youngs, double poisson, double density, rs_section *sec);
+
+/* Shear-deformation parameter Phi = 12 E I / (kappa G A L^2) [-] (eq. H7). */
+double rs_beam_phi(const rs_section *sec, double length);
+
+/* Local frame of the element from node 1 at x1 to node 2 at x2 [m]:
+ * rows of t (3 x 3, row-major) are e1 = (x2 - x1)/L, e2, e3 = e1 x e2, with
+ * e2 the part of ref perpendicular to e1, normalised.  ref may be NULL, or
+ * nearly parallel to e1 (|e1 x ref| < 1e-6 |ref|): then the global axis least
+ * aligned with e1 is used instead.  Returns L [m], or 0 (t untouched) when
+ * the nodes coincide or are not finite.  For a helix the builder passes the
+ * inward radial direction at the element's midpoint, the principal normal
+ * of the helix (docs/helix.md 3). */
+double rs_beam_frame(const double x1[3], const double x2[3], const double ref[3], double t[9]);
+
+/* Local stiffness (eq. H8): axial EA/L, torsion GJ/L, bending in the x-y
+ * and x-z planes with the shear parameter Phi of rs_beam_phi. */
+void rs_beam_stiffness_local(const rs_section *sec, double length, double k[144]);
+
+/* Local consistent mass (eq. H9): translational and rotary inertia from the
+ * Timoshenko shape functions (Friedman & Kosmatka 1993; Przemieniecki's
+ * form with Phi), axial rho A L/6 [2 1; 1 2], torsion rho J L/6 [2 1; 1 2]. */
+void rs_beam_mass_local(const rs_section *sec, double length, double m[144]);
+
+/* global = T^T local T with T = diag(t, t, t, t) (12 x 12).  local and global
+ * must not overlap. */
+void rs_beam_to_global(const double t[9], const double local[144], double global[144]);
+
+/* Global stiffness and mass of the element x1 -> x2 (frame as
+ * rs_beam_frame).  Return the length L [m], or 0 (output untouched) for a
+ * degenerate element. */
+double rs_beam_stiffness(const rs_section *sec, const double x1[3], const double x2[3],
+                         const double ref[3], double k[144]);
+double rs_beam_mass(const rs_section *sec, const double x1[3], const double x2[3], const double ref[3],
+                    double m[144]);
+
+/* Spin-softening matrix of the element in GLOBAL dofs, rotation about the
+ * global x axis (eq. H10): the translational mass projected perpendicular
+ * to x, with linear shape functions,
+ *     G_e = rho A L / 6 [2 1; 1 2]   on (u_y1, u_y2) and on (u_z1, u_z2),
+ * zero elsewhere (u_x and all rotations).  omega^2 G_e x0 is then the exact
+ * centrifugal load of the straight element whose position is interpolated
+ * linearly, and -omega^2 G_e its spin softening (docs/helix.md 4). */
+void rs_beam_spin_softening(const rs_section *sec, double length, double g[144]);
+
+#endif /* RS_ELEM_H */

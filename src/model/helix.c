@@ -1,0 +1,119 @@
+/* helix.c: 3D Timoshenko-beam model of a helical spring along its wire centreline mesh */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdlib.h>
+
+#include "rs_elem.h"
+#include "rs_geom.h"
+#include "rs_model.h"
+
+/* docs/helix.md 5: 6 dofs per node (u_x u_y u_z r_x r_y r_z), dof 6 n + c.
+ * Seats: every node of the adjusting dead coil has u_x = u_y = u_z = 0;
+ * every node of the striking dead coil has u_x = u_y = 0 and
+ * u_z = -(L_0 - L).  Rotations stay free: the translations of a whole,
+ * curved coil hold them. */
+rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, rs_diag *d)
+{
+    const char *file = mesh->source[0] ? mesh->source : NULL;
+    if (!(s->wire_d > 0) || !(s->youngs > 0) || !(s->density > 0) || !(s->poisson > -1.0) ||
+        !(s->poisson < 0.5) || !isfinite(s->free_length - s->installed_length)) {
+        rs_diag_error(d, NULL, 0, s->name[0] ? s->name : "spring",
+                      "helix model needs d > 0, E > 0, rho > 0, -1 < nu < 0.5 and finite lengths");
+        return NULL;
+    }
+    int n_seated[3] = {0, 0, 0};
+    for (int i = 0; i < mesh->n_node; i++) n_seated[mesh->node_end[i]]++;
+    if (!n_seated[RS_MESH_ADJUSTING_END] || !n_seated[RS_MESH_STRIKING_END]) {
+        rs_diag_error(d, file, 0, "mesh", "no seated nodes on the %s end: the spring is unrestrained",
+                      n_seated[RS_MESH_ADJUSTING_END] ? "striking" : "adjusting");
+        return NULL;
+    }
+    int n_fixed = 3 * (n_seated[RS_MESH_ADJUSTING_END] + n_seated[RS_MESH_STRIKING_END]);
+    /* upper triangle of each 12 x 12 stiffness: 78 entries; G: 6 */
+    rs_model *m = rs_model_alloc(RS_MODEL_HELIX, mesh->n_node, 6, n_fixed, (size_t)mesh->n_elem * 78);
+    if (!m) {
+        rs_diag_error(d, NULL, 0, NULL, "out of memory building a %d-element helix model",
+                      mesh->n_elem);
+        return NULL;
+    }
+    rs_section sec;
+    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &sec);
+    for (int i = 0; i < mesh->n_node; i++) {
+        const double *x = mesh->xyz + 3 * i;
+        for (int c = 0; c < 3; c++) m->node_xyz[3 * i + c] = x[c];
+        /* P x0 with P = diag(0, 1, 1) (theory 1): the load acts on u_y, u_z */
+        m->pos[6 * i + 1] = x[1];
+        m->pos[6 * i + 2] = x[2];
+        m->shift[6 * i + 2] = 1.0;
+    }
+    double wire_length = 0.0;
+    int status = RS_OK;
+    for (int e = 0; e < mesh->n_elem && status == RS_OK; e++) {
+        int a = mesh->elem[2 * e], b = mesh->elem[2 * e + 1];
+        const double *x1 = mesh->xyz + 3 * a, *x2 = mesh->xyz + 3 * b;
+        /* reference vector: inward radial direction at the midpoint, the
+         * principal normal of a helix (docs/helix.md 3); rs_beam_frame falls
+         * back to a global axis when it is parallel to the element */
+        double ref[3] = {-0.5 * (x1[0] + x2[0]), -0.5 * (x1[1] + x2[1]), 0.0};
+        double ke[144], ge[144];
+        double len = rs_beam_stiffness(&sec, x1, x2, ref, ke);
+        if (len == 0.0) {
+            rs_diag_error(d, file, 0, "mesh", "element %d has zero length (nodes %d and %d coincide)",
+                          e + 1, a + 1, b + 1);
+            status = RS_ERR_INPUT;
+            break;
+        }
+        wire_length += len;
+        rs_beam_spin_softening(&sec, len, ge);
+        int dof[12], gdof[4] = {6 * a + 1, 6 * a + 2, 6 * b + 1, 6 * b + 2};
+        for (int c = 0; c < 6; c++) {
+            dof[c] = 6 * a + c;
+            dof[6 + c] = 6 * b + c;
+        }
+        double g4[16] = {ge[12 * 1 + 1], 0, ge[12 * 1 + 7], 0,
+                         0, ge[12 * 2 + 2], 0, ge[12 * 2 + 8],
+                         ge[12 * 7 + 1], 0, ge[12 * 7 + 7], 0,
+                         0, ge[12 * 8 + 2], 0, ge[12 * 8 + 8]};
+        status = rs_triplet_add_block(m->K, 12, dof, ke);
+        if (status == RS_OK) status = rs_triplet_add_block(m->G, 4, gdof, g4);
+        if (status != RS_OK)
+            rs_diag_error(d, NULL, 0, NULL, "out of memory assembling the helix model");
+    }
+    if (status != RS_OK) {
+        rs_model_free(m);
+        return NULL;
+    }
+    double l = s->free_length - s->installed_length;
+    int k = 0;
+    for (int i = 0; i < mesh->n_node; i++) {
+        int end = mesh->node_end[i];
+        if (end == RS_MESH_WIRE) continue;
+        for (int c = 0; c < 3; c++) {
+            m->fixed[k] = 6 * i + c;
+            if (end == RS_MESH_ADJUSTING_END) {
+                m->fixed_u[k] = 0.0;
+                m->fixed_end[k] = RS_END_ADJUSTING;
+            } else {
+                m->fixed_u[k] = c == 2 ? -l : 0.0;
+                m->fixed_end[k] = RS_END_STRIKING;
+            }
+            k++;
+        }
+    }
+    m->n_fixed = k;
+    m->mass = sec.density * sec.area * wire_length;
+    m->free_length = s->free_length;
+    m->installed_length = s->installed_length;
+
+    /* the mesh should describe this spring: wire between the seat planes */
+    double lo[3], hi[3];
+    rs_mesh_bounds(mesh, lo, hi);
+    double want_lo = 0.5 * s->wire_d, want_hi = s->free_length - 0.5 * s->wire_d;
+    if (fabs(lo[2] - want_lo) > 0.01 * s->free_length || fabs(hi[2] - want_hi) > 0.01 * s->free_length)
+        rs_diag_warning(d, file, 0, "mesh",
+                        "the wire spans z = %.4g .. %.4g mm, the spring (L_0 = %.4g mm, d = %.4g mm) "
+                        "expects %.4g .. %.4g mm",
+                        lo[2] * 1e3, hi[2] * 1e3, s->free_length * 1e3, s->wire_d * 1e3,
+                        want_lo * 1e3, want_hi * 1e3);
+    return m;
+}

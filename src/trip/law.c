@@ -1,0 +1,157 @@
+/* law.c: spring laws for the trip model and the plungers' generalised forces */
+/* SPDX-License-Identifier: MIT */
+#include <assert.h>
+#include <math.h>
+
+#include "rs_formula.h"
+#include "trip_impl.h"
+
+int rs_trip_closed_form_forces(const void *ctx, double z_in, double z_out, double omega,
+                               double *c_in, double *c_out)
+{
+    const rs_spring *s = ctx;
+    double len = z_out - z_in;
+    if (s->wire_d > 0.0 && len < rs_spring_solid_length(s)) return RS_ERR_PHYSICS;
+    /* theory 2: l = L_0 - L with L the current seat distance, z_a = z_in, z_h = z_out */
+    return rs_rotating_end_forces(s->rate, s->mass, s->free_length - len, z_in, z_out, omega,
+                                  c_in, c_out);
+}
+
+int rs_trip_static_forces(const void *ctx, double z_in, double z_out, double omega, double *c_in,
+                          double *c_out)
+{
+    const rs_trip_linear_spring *s = ctx;
+    (void)omega;
+    double len = z_out - z_in;
+    if (s->solid_length > 0.0 && len < s->solid_length) return RS_ERR_PHYSICS;
+    double c = s->rate * (s->free_length - len);
+    *c_in = c;
+    *c_out = c;
+    return c < 0.0 ? RS_LIFTOFF : RS_OK;
+}
+
+rs_spring_law rs_trip_law_closed_form(const rs_spring *s)
+{
+    rs_spring_law law = {rs_trip_closed_form_forces, s, 0.0};
+    if (s->mass > 0.0 && s->rate > 0.0) law.omega_c = rs_spring_critical_speed(s);
+    return law;
+}
+
+rs_spring_law rs_trip_law_static(const rs_trip_linear_spring *s)
+{
+    rs_spring_law law = {rs_trip_static_forces, s, 0.0};
+    return law;
+}
+
+rs_trip_linear_spring rs_trip_linear_from_spring(const rs_spring *s)
+{
+    rs_trip_linear_spring l = {s->rate, s->free_length, 0.0};
+    if (s->wire_d > 0.0) l.solid_length = rs_spring_solid_length(s);
+    return l;
+}
+
+/* A seat cannot pull: a negative end force means that end lifts off and
+ * carries nothing (docs/trip.md, "lift-off"). */
+static int law_eval(const rs_spring_law *law, double z_in, double z_out, double omega,
+                    double *c_in, double *c_out, int *liftoff)
+{
+    int st = law->forces(law->ctx, z_in, z_out, omega, c_in, c_out);
+    if (st == RS_LIFTOFF) {
+        *liftoff = 1;
+        if (*c_in < 0.0) *c_in = 0.0;
+        if (*c_out < 0.0) *c_out = 0.0;
+        return RS_OK;
+    }
+    if (st == RS_OK && !(isfinite(*c_in) && isfinite(*c_out))) return RS_ERR_NUMERIC;
+    return st;
+}
+
+int trip_eval_forces(const rs_trip_params *p, double omega, double beta, double q1, double q2,
+                     double v1, double v2, trip_forces *f)
+{
+    double rho1 = p->d_1 + q1, rho2 = p->r_0 + q1 + q2;
+    double w2 = omega * omega;
+    double s2_in, s2_out, s1_in, s1_out;
+    int st;
+    f->liftoff = 0;
+    /* inner spring: inward end on the inner plunger, outward end on the cover */
+    st = law_eval(&p->spring_2, p->z2_in + q1 + q2, p->z2_out + q1, omega, &s2_in, &s2_out,
+                  &f->liftoff);
+    if (st != RS_OK) return st;
+    /* outer spring: inward end on the outer plunger, outward end on the shaft */
+    st = law_eval(&p->spring_1, p->z1_in + q1, p->z1_out, omega, &s1_in, &s1_out, &f->liftoff);
+    if (st != RS_OK) return st;
+    f->s2_in = s2_in;
+    f->s2_out = s2_out;
+    f->s1_in = s1_in;
+    f->cent[TRIP_Q2] = p->m_h2 * w2 * rho2;
+    f->cent[TRIP_Q1] = p->m_h1 * w2 * rho1 + f->cent[TRIP_Q2];
+    /* eq. T3: the inner spring is internal to the pair; only the difference of
+     * its end forces (its own centrifugal load) acts on q1 */
+    f->q[TRIP_Q2] = f->cent[TRIP_Q2] - s2_in;
+    f->q[TRIP_Q1] = f->cent[TRIP_Q1] + s2_out - s2_in - s1_in;
+    /* eq. T4: tangential loads, Euler + Coriolis (P17, P19) */
+    f->normal[TRIP_Q2] = p->m_h2 * (beta * rho2 + 2.0 * omega * (v1 + v2));
+    f->normal[TRIP_Q1] = p->m_h1 * (beta * rho1 + 2.0 * omega * v1) + f->normal[TRIP_Q2];
+    return RS_OK;
+}
+
+void trip_accel(const rs_trip_params *p, const trip_forces *f, const int locked[2],
+                const int dir[2], double a[2], double lambda[2])
+{
+    double m1 = p->m_h1, m2 = p->m_h2;
+    double mu[2] = {p->mu_1, p->mu_2};
+    double g[2]; /* applied + sliding friction */
+    for (int j = 0; j < 2; j++) {
+        double fric = locked[j] ? 0.0 : -(double)dir[j] * mu[j] * fabs(f->normal[j]);
+        g[j] = f->q[j] + fric;
+        lambda[j] = 0.0;
+    }
+    if (!locked[0] && !locked[1]) {
+        /* M^-1 = [[1/m1, -1/m1], [-1/m1, 1/m1 + 1/m2]] */
+        a[0] = (g[0] - g[1]) / m1;
+        a[1] = g[1] / m2 - a[0];
+    } else if (locked[0] && !locked[1]) {
+        a[0] = 0.0;
+        a[1] = g[1] / m2;
+        lambda[0] = m2 * a[1] - g[0];
+    } else if (!locked[0] && locked[1]) {
+        a[1] = 0.0;
+        a[0] = g[0] / (m1 + m2);
+        lambda[1] = m2 * a[0] - g[1];
+    } else {
+        a[0] = a[1] = 0.0;
+        lambda[0] = -g[0];
+        lambda[1] = -g[1];
+    }
+}
+
+int trip_onset_balance(const rs_trip_params *p, trip_onset_kind kind, double q1, double q2,
+                       double omega, double *net, double *centrifugal, int *liftoff)
+{
+    trip_forces f;
+    int st = trip_eval_forces(p, omega, p->beta, q1, q2, 0.0, 0.0, &f);
+    if (st != RS_OK) return st;
+    if (liftoff) *liftoff = f.liftoff;
+    double fr2 = p->mu_2 * fabs(f.normal[TRIP_Q2]);
+    double fr1 = p->mu_1 * fabs(f.normal[TRIP_Q1]);
+    switch (kind) {
+    case TRIP_ONSET_INNER: /* P27 left: m2 w^2 rho_2 - S_2 - f_2 */
+        *net = f.q[TRIP_Q2] - fr2;
+        *centrifugal = f.cent[TRIP_Q2];
+        break;
+    case TRIP_ONSET_PAIR: /* P27 right, P31: the pair with q2 locked */
+        *net = f.q[TRIP_Q1] - fr1;
+        *centrifugal = f.cent[TRIP_Q1];
+        break;
+    case TRIP_ONSET_OUTER: /* P30: outer alone, the inner sliding outward pushes
+                              on it through its spring and drags it by friction */
+        *net = f.q[TRIP_Q1] - f.q[TRIP_Q2] + fr2 - fr1;
+        *centrifugal = f.cent[TRIP_Q1] - f.cent[TRIP_Q2];
+        break;
+    default:
+        assert(0);
+        return RS_ERR_NUMERIC;
+    }
+    return RS_OK;
+}

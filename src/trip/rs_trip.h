@@ -1,0 +1,256 @@
+/* rs_trip.h: double-plunger overspeed trip: static onsets, the paper's estimate, CVODE dynamics */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_TRIP_H
+#define RS_TRIP_H
+
+#include <stddef.h>
+
+#include "rs_formula.h"
+#include "rs_util.h"
+
+/* Conventions (docs/trip.md, docs/theory.md section 4).  SI throughout.
+ * z is the radial coordinate along the plunger hole, measured from the
+ * shaft axis, outward positive.  q1 >= 0 is the outer plunger's lift off
+ * its seat, q2 in [0, x_max] the inner plunger's travel inside the outer
+ * one.  Centres of mass: rho_1 = d_1 + q1, rho_2 = r_0 + q1 + q2.
+ * The spindle speed is omega(t) = omega_0 + beta t.                      */
+
+/* ---- spring laws ----------------------------------------------------------
+ * A spring law gives the compressive forces [N] a spring exerts on its seat at
+ * the inward end (lower z, c_in, pushing toward -z) and on its seat at the
+ * outward end (higher z, c_out, pushing toward +z), given the current seat
+ * positions z_in < z_out [m] and the spin speed omega [rad/s].  It returns
+ * RS_OK; RS_LIFTOFF with the forces written (at least one negative: that end
+ * would have to pull; the trip solver then uses zero for it and warns);
+ * RS_CRITICAL (forces untouched) at or past the spring's critical speed;
+ * RS_ERR_PHYSICS (forces untouched) when the seats are closer than the solid
+ * length.  ctx is whatever the law needs; the trip solver only borrows it.  */
+typedef int (*rs_spring_law_fn)(const void *ctx, double z_in, double z_out, double omega,
+                                double *c_in, double *c_out);
+
+typedef struct rs_spring_law {
+    rs_spring_law_fn forces; /* the law */
+    const void *ctx;         /* borrowed, passed to forces; must outlive every use */
+    double omega_c;          /* critical speed [rad/s]; 0 when the law has none */
+} rs_spring_law;
+
+/* A linear spring that ignores rotation ("static" law). */
+typedef struct rs_trip_linear_spring {
+    double rate;         /* k [N/m] */
+    double free_length;  /* L_0 [m] */
+    double solid_length; /* coil-bind length [m]; 0 = not checked */
+} rs_trip_linear_spring;
+
+/* Closed-form rotating spring (theory 2): ctx is a const rs_spring * with
+ * rate, mass and free_length filled (rs_spring_derive); the precompression
+ * is l = L_0 - (z_out - z_in), and rs_rotating_end_forces is called with
+ * z_a = z_in, z_h = z_out.  The solid length is checked when wire_d > 0. */
+int rs_trip_closed_form_forces(const void *ctx, double z_in, double z_out, double omega,
+                               double *c_in, double *c_out);
+/* Static law: c_in = c_out = k (L_0 - (z_out - z_in)); ctx is a const
+ * rs_trip_linear_spring *.  No critical speed. */
+int rs_trip_static_forces(const void *ctx, double z_in, double z_out, double omega, double *c_in,
+                          double *c_out);
+/* Ready-made laws; both borrow s, which must outlive the law. */
+rs_spring_law rs_trip_law_closed_form(const rs_spring *s);
+rs_spring_law rs_trip_law_static(const rs_trip_linear_spring *s);
+/* The static counterpart of a case spring: its rate, L_0 and solid length. */
+rs_trip_linear_spring rs_trip_linear_from_spring(const rs_spring *s);
+
+/* ---- parameters ------------------------------------------------------------ */
+typedef struct rs_trip_params {
+    /* inner plunger (index 2): rides inside the outer plunger */
+    double m_h2;            /* mass [kg] */
+    double r_0;             /* centre-of-mass radius at rest [m] */
+    double x_max;           /* travel until it meets the cavity top [m] */
+    double mu_2;            /* friction coefficient against the outer plunger [-] */
+    rs_spring_law spring_2; /* inner spring: inward end on the inner plunger,
+                               outward end on the outer plunger's back cover */
+    double z2_in;           /* rest z of the inner spring's inward end (moves with q1 + q2) [m] */
+    double z2_out;          /* rest z of its outward end (moves with q1) [m] */
+    /* outer plunger (index 1): slides in the shaft bore */
+    double m_h1;            /* mass incl. locating bushings [kg] */
+    double d_1;             /* centre-of-mass radius at rest [m] */
+    double stroke;          /* H: lift at which it trips [m] */
+    double mu_1;            /* friction coefficient against the bore [-] */
+    rs_spring_law spring_1; /* outer spring: inward end on the outer plunger, outward end on the shaft */
+    double z1_in;           /* rest z of the outer spring's inward end (moves with q1) [m] */
+    double z1_out;          /* rest z of its outward end (fixed) [m] */
+    /* spindle */
+    double omega_0;         /* speed at t = 0 [rad/s] */
+    double beta;            /* angular acceleration, >= 0 [rad/s^2] */
+    /* run control (0 selects the default) */
+    double omega_end;       /* stop without trip at this speed [rad/s]; default 2 x the
+                               highest static onset found */
+    double t_end;           /* time horizon [s]; default (omega_end - omega_0)/beta;
+                               required when beta = 0 */
+    double dt_out;          /* trajectory output step [s]; default horizon / 1000 */
+    int record_steps;       /* 1: also record every internal step while a plunger moves
+                               (default 1; -1 turns it off) */
+    double rtol;            /* CVODE relative tolerance [-]; default 1e-9 */
+    long max_steps;         /* step guard; default 5 000 000 */
+    long max_events;        /* event (stick/slip/impact) guard; default 100 000 */
+    double max_wall;        /* wall-clock guard [s]; default 120 */
+    double creep_fraction;  /* stage threshold as a fraction of x_max and H; default 0.01 */
+} rs_trip_params;
+
+/* Zero p (no springs set) and leave every run-control field at its default. */
+void rs_trip_params_init(rs_trip_params *p);
+/* Check p; every problem goes into d (setting names as in the case file,
+ * "trip.inner.mass" ...).  Returns RS_OK or RS_ERR_INPUT.  Also evaluates both
+ * springs at rest and at full travel (coil bind, missing precompression). */
+int rs_trip_check(const rs_trip_params *p, rs_diag *d);
+
+/* ---- static onsets (theory 4, P27, P30, P31) -------------------------------
+ * Every onset is a balance "net outward force - Coulomb friction = 0" at rest
+ * (velocities zero, so the friction normal force is the Euler force only),
+ * nonlinear in omega through the spring laws.  Solved by scanning [0, omega_c)
+ * for the first sign change and Brent's method to 1e-10 relative.  The
+ * paper's fixed-point iteration omega <- sqrt(R(omega)/C) (C omega^2 the
+ * centrifugal part, R the resisting part) from omega = 0, stopped when a
+ * step is below RS_TRIP_FP_TOL, is reported beside it for comparison. */
+#define RS_TRIP_FP_TOL 0.01 /* [rad/s], the paper's "accuracy 0.01" */
+#define RS_TRIP_ROOT_RTOL 1e-10
+
+typedef struct rs_trip_onset {
+    int status;        /* RS_OK; RS_CRITICAL: no root below the critical speed;
+                          RS_ERR_PHYSICS: moves at rest or never moves */
+    double omega;      /* root [rad/s] (0 unless RS_OK) */
+    int iterations;    /* Brent iterations */
+    double residual;   /* net force at the root [N] */
+    int fp_status;     /* status of the fixed-point iteration */
+    double omega_fp;   /* its result [rad/s] */
+    int fp_iterations; /* its iteration count */
+} rs_trip_onset;
+
+typedef enum rs_trip_sequence {
+    RS_SEQ_NONE,              /* nothing moves below the critical speeds */
+    RS_SEQ_INNER_FIRST,       /* inner travels, outer still; then both (the paper's case) */
+    RS_SEQ_BOTH_AT_ONCE,      /* the pair lifts with the inner plunger seated */
+    RS_SEQ_OUTER_DURING_INNER /* the growing inner spring lifts the outer during the travel (P30) */
+} rs_trip_sequence;
+const char *rs_trip_sequence_name(rs_trip_sequence s);
+
+typedef struct rs_trip_static {
+    rs_trip_onset inner;       /* omega_2: m_h2 w^2 r_0 = S_2 + f_2 (P27 left) */
+    rs_trip_onset pair_seated; /* pair, inner seated (P27 right) */
+    rs_trip_onset pair_top;    /* pair, inner at the top q2 = x_max (P31) */
+    rs_trip_onset inner_top;   /* inner's equilibrium reaches the top: F_2(x_max) = 0 */
+    rs_trip_onset pair_stroke; /* pair's equilibrium reaches q1 = H (inner at the top, or
+                                  seated for RS_SEQ_BOTH_AT_ONCE) */
+    double f_2;                /* inner friction at rest at omega_2: mu_2 m_h2 beta r_0 [N] */
+    double f_1;                /* outer friction at rest: mu_1 (m_h1 d_1 + m_h2 r_0) beta [N] */
+    double k2_eff;             /* d S_2,in / d q2 at omega_2 (spin-softened rate) [N/m] */
+    int inner_snaps;           /* m_h2 omega_2^2 > k2_eff: the inner keeps accelerating */
+    double k1_eff;             /* d(resisting force on the pair)/d q1 at its start speed [N/m] */
+    int pair_snaps;            /* (m_h1 + m_h2) omega^2 > k1_eff at the pair's start speed */
+    int p30;                   /* 1: the outer lifts during the inner travel (P30) */
+    double p30_margin;         /* largest net outward force on the outer plunger alone during
+                                  the inner travel [N] (negative: it stays) */
+    double p30_q2;             /* inner travel where it is largest [m] */
+    double p30_omega;          /* speed there [rad/s] */
+    rs_trip_sequence sequence; /* static sequence */
+    double omega_trip;         /* quasi-static trip speed (beta -> 0 limit of the dynamics) [rad/s] */
+    int status;                /* RS_OK when omega_trip is valid */
+} rs_trip_static;
+
+/* Solve every onset of p (which must pass rs_trip_check).  Returns s->status:
+ * RS_OK, RS_CRITICAL or RS_ERR_PHYSICS (messages in d); per-onset statuses
+ * in s.  Pure: no allocation. */
+int rs_trip_statics(const rs_trip_params *p, rs_trip_static *s, rs_diag *d);
+
+/* ---- the paper's trip-speed estimate (P34-P41) -----------------------------
+ * v(x) = sqrt(2 W(x)/m), W(x) = int_0^x F(x') dx', t = X^2 / int_0^X v dx,
+ * omega_trip = max(omega_2 + t_2 beta, omega_pair) + t_1 beta.  F_2 is taken
+ * at omega_2 (the paper's "process 1"), F_1 at omega_pair = max(omega_2,
+ * pair_top.omega); friction is the rest value.  An estimate only: the
+ * true time from an exact equilibrium is infinite (docs/trip.md). */
+typedef struct rs_trip_estimate {
+    double omega_2;    /* speed F_2 is evaluated at [rad/s] */
+    double omega_1;    /* speed F_1 is evaluated at [rad/s] */
+    double t_2;        /* inner travel time (P38) [s] */
+    double t_1;        /* pair travel time over H (P39) [s] */
+    double vbar_2;     /* distance-averaged inner speed (P37) [m/s] */
+    double vbar_1;     /* the pair's [m/s] */
+    double omega_trip; /* (P41) [rad/s] */
+    int status;        /* RS_OK; RS_ERR_PHYSICS when W(x) < 0 somewhere (no snap) */
+} rs_trip_estimate;
+
+int rs_trip_paper_estimate(const rs_trip_params *p, const rs_trip_static *s, rs_trip_estimate *e,
+                           rs_diag *d);
+
+/* ---- time-domain simulation ------------------------------------------------ */
+typedef enum rs_trip_stage {
+    RS_STAGE_REST,  /* both plungers on their seats */
+    RS_STAGE_ONSET, /* off a seat, displacements below creep_fraction of their travel */
+    RS_STAGE_INNER, /* q2 >= creep_fraction x_max, q1 below creep_fraction H */
+    RS_STAGE_BOTH,  /* q1 >= creep_fraction H: both fly out until q1 = H */
+    RS_STAGE_COUNT
+} rs_trip_stage;
+const char *rs_trip_stage_name(rs_trip_stage s);
+
+/* Event bits of a trajectory sample (0 for plain output and step samples;
+ * event samples hold the state just after the event). */
+#define RS_TRIP_EV_START 1   /* first sample */
+#define RS_TRIP_EV_MODE 2    /* stick/slip or lift-off change */
+#define RS_TRIP_EV_IMPACT 4  /* a contact closed (restitution 0) */
+#define RS_TRIP_EV_STAGE 8   /* a stage threshold was crossed */
+#define RS_TRIP_EV_TRIP 16   /* q1 reached H */
+#define RS_TRIP_EV_END 32    /* horizon or guard reached */
+
+typedef struct rs_trip_sample {
+    double t;      /* [s] */
+    double omega;  /* [rad/s] */
+    double q1, q2; /* [m] */
+    double q1dot;  /* [m/s] */
+    double q2dot;  /* relative to the outer plunger [m/s] */
+    int stage;     /* rs_trip_stage */
+    int event;     /* RS_TRIP_EV_* bits */
+} rs_trip_sample;
+
+/* Caller-owned growable trajectory: zero it (or rs_trip_traj_init), pass it
+ * to rs_trip_run, which appends, then release with rs_trip_traj_free. */
+typedef struct rs_trip_traj {
+    rs_trip_sample *s; /* n samples, capacity cap */
+    size_t n, cap;
+} rs_trip_traj;
+void rs_trip_traj_init(rs_trip_traj *tr);
+void rs_trip_traj_free(rs_trip_traj *tr); /* frees s, zeroes the struct */
+
+typedef struct rs_trip_result {
+    int status;                         /* RS_OK (tripped), RS_NO_TRIP, RS_CRITICAL, or a failure */
+    double t_trip, omega_trip;          /* q1 = H reached [s], [rad/s] */
+    int stage_reached[RS_STAGE_COUNT];  /* 1 when the stage was entered */
+    double t_stage[RS_STAGE_COUNT];     /* first entry [s] (0 when not reached) */
+    double omega_stage[RS_STAGE_COUNT]; /* the speed then [rad/s] */
+    int inner_lifted, inner_topped, outer_lifted; /* these events happened */
+    double t_inner_lift, omega_inner_lift; /* q2 first leaves 0 [s], [rad/s] */
+    double t_inner_top, omega_inner_top;   /* q2 first reaches x_max */
+    double t_outer_lift, omega_outer_lift; /* q1 first leaves 0 */
+    rs_trip_sequence sequence;          /* as the dynamics played it out */
+    double t_last, omega_last;          /* where the run ended [s], [rad/s] */
+    long n_steps;                       /* CVODE steps */
+    long n_events;                      /* mode changes handled */
+    long n_impacts;                     /* contacts closed */
+    double impact_loss;                 /* kinetic energy lost in impacts [J] */
+} rs_trip_result;
+
+typedef struct rs_trip rs_trip;
+
+/* Check p (rs_trip_check), solve the statics, fill the defaults and create
+ * the CVODE workspace.  Copies p; borrows the spring laws' contexts and d,
+ * which must outlive the object.  NULL + message on failure.  Free with
+ * rs_trip_free. */
+rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d);
+void rs_trip_free(rs_trip *t); /* accepts NULL */
+/* The parameters with defaults filled, and the statics, owned by t. */
+const rs_trip_params *rs_trip_get_params(const rs_trip *t);
+const rs_trip_static *rs_trip_get_static(const rs_trip *t);
+
+/* Simulate from rest at omega_0 until q1 = H (RS_OK), omega_end or t_end
+ * (RS_NO_TRIP), a spring's critical speed (RS_CRITICAL) or a guard
+ * (RS_ERR_NUMERIC).  traj may be NULL; otherwise samples are appended.
+ * Returns r->status; every number in r is finite.  May be called again. */
+int rs_trip_run(rs_trip *t, rs_trip_result *r, rs_trip_traj *traj);
+
+#endif /* RS_TRIP_H */

@@ -1,0 +1,66 @@
+/* trip_impl.h: private helpers of the trip module: plunger forces, root finding, quadrature */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_TRIP_IMPL_H
+#define RS_TRIP_IMPL_H
+
+#include "rs_trip.h"
+
+/* Degrees of freedom: index 0 is q1 (outer), index 1 is q2 (inner). */
+enum { TRIP_Q1 = 0, TRIP_Q2 = 1 };
+
+/* Generalised forces of the two-plunger system at one state (docs/trip.md
+ * eq. T3-T5).  Virtual work with delta rho_1 = delta q1, delta rho_2 =
+ * delta q1 + delta q2:
+ *   Q1 = m1 w^2 rho_1 + m2 w^2 rho_2 + S2_out - S2_in - S1_in
+ *   Q2 = m2 w^2 rho_2 - S2_in
+ * Tangential loads the walls carry (Euler + Coriolis, theory 4):
+ *   N2 = m2 (beta rho_2 + 2 w rho_2'),  N1 = m1 (beta rho_1 + 2 w rho_1') + N2
+ * (the inner plunger's tangential load reaches the bore through the outer). */
+typedef struct trip_forces {
+    double q[2];      /* generalised applied forces Q1, Q2 (no friction, no contact) [N] */
+    double cent[2];   /* their centrifugal parts [N] */
+    double normal[2]; /* signed tangential wall loads N1, N2 [N] */
+    double s2_in, s2_out, s1_in; /* spring end forces used (clamped at 0) [N] */
+    int liftoff;      /* 1 when a spring end force was negative and clamped */
+} trip_forces;
+
+/* omega [rad/s], beta [rad/s^2], positions [m], velocities [m/s].
+ * Returns RS_OK (also after clamping a lift-off: see f->liftoff) or the
+ * spring law's failure (RS_CRITICAL, RS_ERR_PHYSICS, ...). */
+int trip_eval_forces(const rs_trip_params *p, double omega, double beta, double q1, double q2,
+                     double v1, double v2, trip_forces *f);
+
+/* Accelerations and constraint forces for a lock pattern (eq. T6):
+ * M a = Q + fric + lambda, a_j = 0 and lambda_j free for locked j,
+ * lambda_j = 0 and fric_j = -dir_j mu_j |N_j| for free j.
+ * M = [[m1 + m2, m2], [m2, m2]]. */
+void trip_accel(const rs_trip_params *p, const trip_forces *f, const int locked[2],
+                const int dir[2], double a[2], double lambda[2]);
+
+/* Scalar function of one variable that may fail: status RS_OK or not. */
+typedef int (*trip_fn)(double x, void *ctx, double *fx);
+
+/* Brent's method on [a, b] with fa = f(a), fb = f(b) of opposite signs;
+ * stops when the bracket is below rtol |x| (+ a tiny absolute floor).
+ * Returns RS_OK, the function's failure, or RS_ERR_NUMERIC (no
+ * convergence in 200 iterations). */
+int trip_brent(trip_fn f, void *ctx, double a, double b, double fa, double fb, double rtol,
+               double *root, int *iterations);
+
+/* Adaptive Gauss-Kronrod (G7/K15) on [a, b], bisecting the interval with
+ * the largest |K15 - G7| until the total is below max(epsabs, epsrel |I|).
+ * Returns RS_OK, the integrand's failure or RS_ERR_NUMERIC. */
+int trip_integrate(trip_fn f, void *ctx, double a, double b, double epsabs, double epsrel,
+                   double *result, double *abserr);
+
+/* Onset balances at rest (velocities zero): net outward force minus Coulomb
+ * friction on the moving body [N], positive when it moves.
+ *   TRIP_ONSET_INNER: the inner plunger alone, q1, q2 given, outer locked;
+ *   TRIP_ONSET_PAIR:  the pair (q2 locked), q1, q2 given;
+ *   TRIP_ONSET_OUTER: the outer plunger alone while the inner slides
+ *                     outward (P30). */
+typedef enum { TRIP_ONSET_INNER, TRIP_ONSET_PAIR, TRIP_ONSET_OUTER } trip_onset_kind;
+int trip_onset_balance(const rs_trip_params *p, trip_onset_kind kind, double q1, double q2,
+                       double omega, double *net, double *centrifugal, int *liftoff);
+
+#endif /* RS_TRIP_IMPL_H */
