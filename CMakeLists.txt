@@ -78,10 +78,10 @@ rs_module(elem    DEPS rs_geom rs_util)
 rs_module(solve   DEPS rs_util)
 rs_link(solve SuiteSparse::cholmod)
 rs_module(model   DEPS rs_solve rs_elem rs_geom rs_formula rs_util)
-rs_module(case    DEPS rs_model rs_formula rs_util PkgConfig::LIBCONFIG)
 rs_module(trip    DEPS rs_formula rs_util)
 rs_link(trip SUNDIALS::cvode SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+rs_module(case    DEPS rs_trip rs_model rs_formula rs_util PkgConfig::LIBCONFIG)
 rs_module(output  DEPS rs_case rs_model rs_util)
 target_compile_definitions(rs_output PUBLIC RS_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 

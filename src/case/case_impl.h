@@ -43,6 +43,15 @@ int rs_cfg_bool(rs_reader *r, const config_setting_t *group, const char *parent,
 /* A sub-group; required ones missing are an error.  NULL when absent. */
 const config_setting_t *rs_cfg_group(rs_reader *r, const config_setting_t *group, const char *parent,
                                      const char *name, int required);
+/* A list/array of quantities, or (allow_range) a group {from; to; steps}
+ * spaced evenly.  Missing: an error when required, else the single value
+ * def.  *out is malloc'd (caller frees).  RS_OK, RS_ERR_INPUT or RS_ERR_NOMEM. */
+int rs_cfg_values(rs_reader *r, const config_setting_t *parent, const char *parent_path,
+                  const char *name, rs_dim dim, int allow_range, int required, double def,
+                  double **out, int *n_out);
+/* A file named in a case: as given if it exists (relative to the working
+ * folder), else relative to the case file's folder. */
+void rs_cfg_resolve_path(const char *case_path, const char *file, char *out, size_t len);
 /* Read and check one spring group (verify cases' "spring", trip cases'
  * "springs" elements) into s, rate and mass derived.  Returns the number of
  * errors found (0 when s is usable). */

@@ -1,0 +1,49 @@
+/* rs_trip_case.h: read and validate a trip case (two springs, two plungers, spindle, adjustment) */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_TRIP_CASE_H
+#define RS_TRIP_CASE_H
+
+#include "rs_formula.h"
+#include "rs_trip.h"
+#include "rs_util.h"
+
+#define RS_TRIP_MAX_SPRINGS 8
+
+typedef enum { RS_SPRINGS_CLOSED_FORM, RS_SPRINGS_STATIC, RS_SPRINGS_CURVES } rs_spring_model;
+
+/* One KEY=VALUE override applied to the case before it is validated
+ * (rotspring sweep --set, rotspring adjust). VALUE is a number in SI or a
+ * string with a unit ("5 mm"). */
+typedef struct rs_case_override {
+    const char *key;   /* libconfig path, e.g. "springs.[0].rate", "spindle.acceleration" */
+    const char *value; /* borrowed */
+} rs_case_override;
+
+typedef struct rs_trip_case {
+    char path[4096];
+    int n_springs;
+    rs_spring springs[RS_TRIP_MAX_SPRINGS]; /* springs = ( {...}, ... ), SI, derived */
+    int inner_spring;          /* index of inner_plunger.spring in springs */
+    int outer_spring;          /* index of outer_plunger.spring */
+    rs_trip_params params;     /* everything but the spring laws (set by the caller) */
+    int n_accel;
+    double *accel;             /* spindle.acceleration, one or more values [rad/s^2] */
+    rs_spring_model spring_model;
+    char curves[4096];         /* spring_model = "curves:FILE": FILE resolved */
+    int has_adjustment;
+    double thread_pitch;       /* adjustment.thread_pitch [m] */
+    int n_turns;
+    double *turns;             /* adjustment.turns [-] */
+    double target;             /* adjustment.target [rad/s]; 0 when absent */
+} rs_trip_case;
+
+/* Read path, apply the overrides (n may be 0), validate, fill tc.  Messages
+ * "FILE:LINE: error: SETTING: ..." in d.  RS_OK or RS_ERR_INPUT (tc then holds
+ * nothing to free). */
+int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
+                      rs_diag *d);
+void rs_trip_case_free(rs_trip_case *tc);
+/* Index of the spring called name in tc, -1 if none. */
+int rs_trip_case_spring(const rs_trip_case *tc, const char *name);
+
+#endif /* RS_TRIP_CASE_H */

@@ -1,0 +1,305 @@
+/* trip_case.c: read and validate a trip case: springs, plungers, spindle, spring model, adjustment */
+/* SPDX-License-Identifier: MIT */
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "case_impl.h"
+#include "rs_trip_case.h"
+
+static const char *const top_keys[] = {"springs", "inner_plunger", "outer_plunger", "spindle",
+                                       "spring_model", "adjustment", "simulation", NULL};
+static const char *const inner_keys[] = {"mass", "eccentricity", "travel", "friction", "spring",
+                                         "spring_inner_end", NULL};
+static const char *const outer_keys[] = {"mass", "eccentricity", "stroke", "friction", "spring",
+                                         "spring_inner_end", NULL};
+static const char *const spindle_keys[] = {"start", "acceleration", "end_speed", NULL};
+static const char *const adjust_keys[] = {"thread_pitch", "turns", "target", NULL};
+static const char *const sim_keys[] = {"rtol", "output_step", "max_wall_time", NULL};
+
+int rs_trip_case_spring(const rs_trip_case *tc, const char *name)
+{
+    for (int i = 0; i < tc->n_springs; i++)
+        if (strcmp(tc->springs[i].name, name) == 0) return i;
+    return -1;
+}
+
+void rs_trip_case_free(rs_trip_case *tc)
+{
+    free(tc->accel);
+    free(tc->turns);
+    tc->accel = tc->turns = NULL;
+    tc->n_accel = tc->n_turns = 0;
+}
+
+/* Replace the setting at ov->key by ov->value (a number, or a string when it
+ * carries a unit).  Only existing scalar settings can be overridden. */
+static int apply_override(rs_reader *r, config_t *cfg, const rs_case_override *ov)
+{
+    config_setting_t *s = config_lookup(cfg, ov->key);
+    if (!s) {
+        rs_diag_error(r->diag, r->path, 0, ov->key, "--set: no such setting in the case");
+        return RS_ERR_INPUT;
+    }
+    int type = config_setting_type(s);
+    if (type == CONFIG_TYPE_GROUP || type == CONFIG_TYPE_LIST || type == CONFIG_TYPE_BOOL) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), ov->key, "--set: only numeric settings can be swept");
+        return RS_ERR_INPUT;
+    }
+    config_setting_t *parent = config_setting_parent(s);
+    const char *name = config_setting_name(s);
+    char saved_name[256];
+    snprintf(saved_name, sizeof saved_name, "%s", name ? name : "");
+    char *end;
+    double v = strtod(ov->value, &end);
+    while (isspace((unsigned char)*end)) end++;
+    int plain = end != ov->value && *end == '\0';
+    /* a scalar in an array keeps the array's type; elsewhere replace the setting */
+    if (!name) {
+        if (plain && config_setting_type(parent) == CONFIG_TYPE_ARRAY && type == CONFIG_TYPE_FLOAT)
+            return config_setting_set_float(s, v) == CONFIG_TRUE ? RS_OK : RS_ERR_INPUT;
+        if (type == CONFIG_TYPE_STRING && !plain)
+            return config_setting_set_string(s, ov->value) == CONFIG_TRUE ? RS_OK : RS_ERR_INPUT;
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), ov->key,
+                      "--set: give the value in the array's own type (number or \"value unit\")");
+        return RS_ERR_INPUT;
+    }
+    config_setting_remove(parent, saved_name);
+    config_setting_t *n = config_setting_add(parent, saved_name, plain ? CONFIG_TYPE_FLOAT : CONFIG_TYPE_STRING);
+    if (!n) return RS_ERR_INPUT;
+    if (plain) return config_setting_set_float(n, v) == CONFIG_TRUE ? RS_OK : RS_ERR_INPUT;
+    return config_setting_set_string(n, ov->value) == CONFIG_TRUE ? RS_OK : RS_ERR_INPUT;
+}
+
+static int read_springs(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
+{
+    const config_setting_t *list = config_setting_get_member(root, "springs");
+    if (!list) {
+        rs_diag_error(r->diag, r->path, 0, "springs", "missing required list ( { spring }, { spring } )");
+        return RS_ERR_INPUT;
+    }
+    if (config_setting_type(list) != CONFIG_TYPE_LIST) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(list), "springs", "expected a list ( { ... }, { ... } )");
+        return RS_ERR_INPUT;
+    }
+    int n = config_setting_length(list), bad = 0;
+    if (n < 2 || n > RS_TRIP_MAX_SPRINGS) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(list), "springs", "expected 2 to %d springs (got %d)",
+                      RS_TRIP_MAX_SPRINGS, n);
+        return RS_ERR_INPUT;
+    }
+    for (int i = 0; i < n; i++) {
+        char path[64];
+        snprintf(path, sizeof path, "springs.[%d]", i);
+        const config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
+        if (config_setting_type(g) != CONFIG_TYPE_GROUP) {
+            rs_diag_error(r->diag, r->path, rs_cfg_line(g), path, "expected a spring group { ... }");
+            bad++;
+            continue;
+        }
+        bad += rs_cfg_spring(r, g, path, &tc->springs[i]) > 0;
+        for (int j = 0; j < i; j++)
+            if (strcmp(tc->springs[i].name, tc->springs[j].name) == 0) {
+                rs_diag_error(r->diag, r->path, rs_cfg_line(g), path, "spring name \"%s\" used twice",
+                              tc->springs[i].name);
+                bad++;
+            }
+    }
+    tc->n_springs = n;
+    return bad ? RS_ERR_INPUT : RS_OK;
+}
+
+/* One plunger group: mass, eccentricity, travel or stroke, friction, spring. */
+static int read_plunger(rs_reader *r, const config_setting_t *root, rs_trip_case *tc, int inner,
+                        int springs_ok)
+{
+    const char *gname = inner ? "inner_plunger" : "outer_plunger";
+    const config_setting_t *g = rs_cfg_group(r, root, "", gname, 1);
+    if (!g) return RS_ERR_INPUT;
+    rs_cfg_check_keys(r, g, gname, inner ? inner_keys : outer_keys);
+    double mass, ecc, travel, mu, z_in;
+    const char *spring;
+    int ok = 1;
+    ok &= rs_cfg_quantity(r, g, gname, "mass", RS_DIM_MASS, 1, 0, &mass, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, gname, "eccentricity", RS_DIM_LENGTH, 1, 0, &ecc, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, gname, inner ? "travel" : "stroke", RS_DIM_LENGTH, 1, 0, &travel, NULL) ==
+          RS_OK;
+    ok &= rs_cfg_quantity(r, g, gname, "friction", RS_DIM_NONE, 0, 0.0, &mu, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, gname, "spring_inner_end", RS_DIM_LENGTH, 1, 0, &z_in, NULL) == RS_OK;
+    ok &= rs_cfg_string(r, g, gname, "spring", 1, NULL, &spring) == RS_OK;
+    if (!ok) return RS_ERR_INPUT;
+    char path[128];
+    const struct {
+        const char *name;
+        double v;
+        int strict;
+    } checks[] = {{"mass", mass, 1}, {"eccentricity", ecc, 1}, {inner ? "travel" : "stroke", travel, 1},
+                  {"friction", mu, 0}};
+    for (size_t i = 0; i < sizeof checks / sizeof checks[0]; i++)
+        if (!(checks[i].strict ? checks[i].v > 0 : checks[i].v >= 0)) {
+            rs_cfg_path(path, sizeof path, gname, checks[i].name);
+            rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(g, checks[i].name)), path,
+                          "must be %s (got %g)", checks[i].strict ? "positive" : "zero or positive", checks[i].v);
+            ok = 0;
+        }
+    int idx = springs_ok ? rs_trip_case_spring(tc, spring) : -2;
+    if (idx == -1) {
+        rs_cfg_path(path, sizeof path, gname, "spring");
+        rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(g, "spring")), path,
+                      "no spring named \"%s\" in springs", spring);
+        ok = 0;
+    }
+    if (!ok || idx < 0) return RS_ERR_INPUT;
+    rs_trip_params *p = &tc->params;
+    const rs_spring *s = &tc->springs[idx];
+    if (inner) {
+        tc->inner_spring = idx;
+        p->m_h2 = mass;
+        p->r_0 = ecc;
+        p->x_max = travel;
+        p->mu_2 = mu;
+        p->z2_in = z_in;
+        p->z2_out = z_in + s->installed_length;
+    } else {
+        tc->outer_spring = idx;
+        p->m_h1 = mass;
+        p->d_1 = ecc;
+        p->stroke = travel;
+        p->mu_1 = mu;
+        p->z1_in = z_in;
+        p->z1_out = z_in + s->installed_length;
+    }
+    /* the spring must not go solid over the plunger's travel */
+    double closest = s->installed_length - travel;
+    if (closest < rs_spring_solid_length(s)) {
+        rs_cfg_path(path, sizeof path, gname, inner ? "travel" : "stroke");
+        rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(g, inner ? "travel" : "stroke")),
+                      path, "%g mm would press spring \"%s\" to %g mm, below its solid length %g mm",
+                      travel * 1e3, s->name, closest * 1e3, rs_spring_solid_length(s) * 1e3);
+        return RS_ERR_INPUT;
+    }
+    return RS_OK;
+}
+
+static int read_spindle(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
+{
+    const config_setting_t *g = rs_cfg_group(r, root, "", "spindle", 1);
+    if (!g) return RS_ERR_INPUT;
+    rs_cfg_check_keys(r, g, "spindle", spindle_keys);
+    rs_trip_params *p = &tc->params;
+    int ok = rs_cfg_quantity(r, g, "spindle", "start", RS_DIM_ANGULAR_SPEED, 1, 0, &p->omega_0, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, "spindle", "end_speed", RS_DIM_ANGULAR_SPEED, 0, 0, &p->omega_end, NULL) ==
+          RS_OK;
+    ok &= rs_cfg_values(r, g, "spindle", "acceleration", RS_DIM_ANGULAR_ACCEL, 1, 1, 0, &tc->accel,
+                        &tc->n_accel) == RS_OK;
+    if (!ok) return RS_ERR_INPUT;
+    if (p->omega_0 < 0) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(g, "start")), "spindle.start",
+                      "must be zero or positive (got %g rad/s)", p->omega_0);
+        ok = 0;
+    }
+    for (int i = 0; i < tc->n_accel; i++)
+        if (tc->accel[i] < 0) {
+            rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(g, "acceleration")),
+                          "spindle.acceleration", "must be zero or positive (got %g rad/s^2)", tc->accel[i]);
+            ok = 0;
+            break;
+        }
+    if (p->omega_end != 0 && p->omega_end <= p->omega_0) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(g, "end_speed")),
+                      "spindle.end_speed", "must exceed spindle.start (got %g <= %g rad/s)", p->omega_end,
+                      p->omega_0);
+        ok = 0;
+    }
+    p->beta = tc->n_accel > 0 ? tc->accel[0] : 0.0;
+    return ok ? RS_OK : RS_ERR_INPUT;
+}
+
+static int read_spring_model(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
+{
+    const char *model;
+    if (rs_cfg_string(r, root, "", "spring_model", 0, "closed_form", &model) != RS_OK) return RS_ERR_INPUT;
+    if (strcmp(model, "closed_form") == 0)
+        tc->spring_model = RS_SPRINGS_CLOSED_FORM;
+    else if (strcmp(model, "static") == 0)
+        tc->spring_model = RS_SPRINGS_STATIC;
+    else if (strncmp(model, "curves:", 7) == 0 && model[7]) {
+        tc->spring_model = RS_SPRINGS_CURVES;
+        rs_cfg_resolve_path(r->path, model + 7, tc->curves, sizeof tc->curves);
+    } else {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(root, "spring_model")),
+                      "spring_model", "unknown model \"%s\" (expected \"closed_form\", \"static\" or "
+                      "\"curves:FILE.csv\")", model);
+        return RS_ERR_INPUT;
+    }
+    return RS_OK;
+}
+
+static int read_adjustment(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
+{
+    const config_setting_t *g = rs_cfg_group(r, root, "", "adjustment", 0);
+    if (!g) return config_setting_get_member(root, "adjustment") ? RS_ERR_INPUT : RS_OK;
+    rs_cfg_check_keys(r, g, "adjustment", adjust_keys);
+    int ok = rs_cfg_quantity(r, g, "adjustment", "thread_pitch", RS_DIM_LENGTH, 1, 0, &tc->thread_pitch, NULL) ==
+             RS_OK;
+    ok &= rs_cfg_values(r, g, "adjustment", "turns", RS_DIM_NONE, 1, 1, 0, &tc->turns, &tc->n_turns) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, "adjustment", "target", RS_DIM_ANGULAR_SPEED, 0, 0, &tc->target, NULL) == RS_OK;
+    if (ok && !(tc->thread_pitch > 0)) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(g, "thread_pitch")),
+                      "adjustment.thread_pitch", "must be positive (got %g)", tc->thread_pitch);
+        ok = 0;
+    }
+    tc->has_adjustment = ok;
+    return ok ? RS_OK : RS_ERR_INPUT;
+}
+
+static int read_simulation(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
+{
+    const config_setting_t *g = rs_cfg_group(r, root, "", "simulation", 0);
+    if (!g) return config_setting_get_member(root, "simulation") ? RS_ERR_INPUT : RS_OK;
+    rs_cfg_check_keys(r, g, "simulation", sim_keys);
+    rs_trip_params *p = &tc->params;
+    int ok = rs_cfg_quantity(r, g, "simulation", "rtol", RS_DIM_NONE, 0, p->rtol, &p->rtol, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, "simulation", "output_step", RS_DIM_TIME, 0, p->dt_out, &p->dt_out, NULL) ==
+          RS_OK;
+    ok &= rs_cfg_quantity(r, g, "simulation", "max_wall_time", RS_DIM_TIME, 0, p->max_wall, &p->max_wall,
+                          NULL) == RS_OK;
+    if (ok && (p->rtol < 0 || p->rtol > 1e-2 || p->dt_out < 0 || p->max_wall < 0)) {
+        rs_diag_error(r->diag, r->path, rs_cfg_line(g), "simulation",
+                      "rtol must lie in (0, 0.01], output_step and max_wall_time must be positive");
+        ok = 0;
+    }
+    return ok ? RS_OK : RS_ERR_INPUT;
+}
+
+int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
+{
+    memset(tc, 0, sizeof *tc);
+    snprintf(tc->path, sizeof tc->path, "%s", path);
+    rs_trip_params_init(&tc->params);
+    rs_reader r = {path, d};
+    config_t cfg;
+    if (rs_cfg_open(&r, &cfg) != RS_OK) return RS_ERR_INPUT;
+    int before = d->n_errors;
+    for (int i = 0; i < n_ov; i++) apply_override(&r, &cfg, &ov[i]);
+    const config_setting_t *root = config_root_setting(&cfg);
+    if (d->n_errors == before) {
+        rs_cfg_check_keys(&r, root, "", top_keys);
+        int springs_ok = read_springs(&r, root, tc) == RS_OK;
+        read_plunger(&r, root, tc, 1, springs_ok);
+        read_plunger(&r, root, tc, 0, springs_ok);
+        if (springs_ok && d->n_errors == before && tc->inner_spring == tc->outer_spring)
+            rs_diag_error(d, path, 0, "outer_plunger.spring", "the two plungers need two different springs");
+        read_spindle(&r, root, tc);
+        read_spring_model(&r, root, tc);
+        read_adjustment(&r, root, tc);
+        read_simulation(&r, root, tc);
+    }
+    config_destroy(&cfg);
+    if (d->n_errors > before) {
+        rs_trip_case_free(tc);
+        return RS_ERR_INPUT;
+    }
+    return RS_OK;
+}
