@@ -56,6 +56,15 @@ void rs_model_free(rs_model *m)
     free(m);
 }
 
+void rs_model_set_precompression(rs_model *m, double l)
+{
+    for (int k = 0; k < m->n_fixed; k++) {
+        int comp = m->dof_per_node == 1 ? 2 : m->fixed[k] % m->dof_per_node;
+        if (m->fixed_end[k] == RS_END_STRIKING && comp == 2) m->fixed_u[k] = -l;
+    }
+    m->installed_length = m->free_length - l;
+}
+
 /* Seat loads and axial compressive forces from the reactions of one load
  * case.  r is what the supports apply to the spring; the spring applies -r to
  * the seats.  Moments are taken about each seat's centre (0, 0, z_seat). */

@@ -83,6 +83,12 @@ int rs_model_sweep(const rs_model *m, int n_speed, const double *omega, int n_of
                    const double *z_a, rs_model_point *out, rs_progress_fn progress, void *ctx,
                    rs_diag *d);
 
+/* Change the precompression to l [m] (installed length L_0 - l): the
+ * prescribed axial displacement of the striking end's constraints becomes -l.
+ * The stiffness and mass are unchanged (linear theory: the reference is the
+ * free spring). */
+void rs_model_set_precompression(rs_model *m, double l);
+
 /* An empty model with arrays for n_node nodes of dof_per_node dofs and
  * n_fixed constraints (triplets with room for cap entries).  For builders. */
 rs_model *rs_model_alloc(rs_model_kind kind, int n_node, int dof_per_node, int n_fixed, size_t cap);
