@@ -3,12 +3,17 @@
 #ifndef RS_CLI_H
 #define RS_CLI_H
 
+#include "rs_trip.h"
+#include "rs_trip_case.h"
 #include "rs_util.h"
 
 /* Each command parses its own arguments (argv[0] is the command name) and
  * returns a status; main turns it into the exit code. */
 int rs_cmd_verify(int argc, char **argv, rs_diag *d);
 int rs_cmd_info(int argc, char **argv, rs_diag *d);
+int rs_cmd_trip(int argc, char **argv, rs_diag *d);
+int rs_cmd_sweep(int argc, char **argv, rs_diag *d);
+int rs_cmd_adjust(int argc, char **argv, rs_diag *d);
 
 /* Report a usage problem in d and return RS_ERR_USAGE. */
 int rs_cli_usage_error(rs_diag *d, const char *command, const char *fmt, ...)
@@ -18,5 +23,28 @@ int rs_cli_parse_int(rs_diag *d, const char *command, const char *option, const 
                      int max, int *out);
 /* Progress on stderr for long runs, only when stderr is a terminal. */
 void rs_cli_progress(void *ctx, int done, int total);
+
+/* ---- shared by trip, sweep and adjust (trip_common.c) ---- */
+#define RS_METHOD_PAPER 1
+#define RS_METHOD_DYNAMIC 2
+/* --method paper|dynamic|both into RS_METHOD_* bits. */
+int rs_cli_trip_method(rs_diag *d, const char *command, const char *text, int *method);
+
+/* Storage the spring laws point into; must outlive every use of the case's params. */
+typedef struct rs_cli_laws {
+    rs_trip_linear_spring linear[2]; /* static law: inner, outer */
+    struct rs_curve *curve[RS_TRIP_MAX_SPRINGS]; /* FE curve tables (spring_model = "curves:...") */
+    int n_curves;
+} rs_cli_laws;
+/* Point tc->params.spring_1/spring_2 at the laws of tc->spring_model. */
+int rs_cli_trip_laws(rs_trip_case *tc, rs_cli_laws *laws, rs_diag *d);
+/* The FE-curve laws: read each table named in tc->curves (comma-separated). */
+int rs_cli_curve_laws(rs_trip_case *tc, rs_cli_laws *laws, rs_diag *d);
+void rs_cli_laws_free(rs_cli_laws *laws);
+/* Statics, and the paper's estimate and/or the simulation (method bits) of
+ * tc->params; traj may be NULL.  Returns RS_OK, or a failure that stops the
+ * run; physical outcomes (no trip, critical speed) are in the structs. */
+int rs_cli_trip_point(const rs_trip_case *tc, int method, rs_trip_static *st, rs_trip_estimate *e,
+                      rs_trip_result *r, rs_trip_traj *traj, rs_diag *d);
 
 #endif /* RS_CLI_H */

@@ -19,6 +19,12 @@ static const char usage_text[] =
     "                 FE seat forces of the case's spring against the closed form,\n"
     "                 for every speed x adjusting-end position of the case\n"
     "  info CASE      rate, mass, solid length, critical speed, stress (Wahl)\n"
+    "  trip CASE [--method paper|dynamic|both] [--csv FILE] [--plot FILE] [--summary FILE]\n"
+    "                 static onsets, sequence and trip speed of a trip case\n"
+    "  sweep CASE --set KEY=FROM:TO:STEPS [--method ...] [--csv FILE] [--plot FILE]\n"
+    "                 trip speed against any numeric setting (e.g. spindle.acceleration)\n"
+    "  adjust CASE [--target SPEED] [--csv FILE] [--plot FILE]\n"
+    "                 trip speed against the adjusting-bushing setting (turns)\n"
     "  help           this text\n"
     "  version        the version\n"
     "\n"
@@ -89,6 +95,12 @@ int main(int argc, char **argv)
         status = rs_cmd_verify(argc - 1, argv + 1, d);
     } else if (!strcmp(cmd, "info")) {
         status = rs_cmd_info(argc - 1, argv + 1, d);
+    } else if (!strcmp(cmd, "trip")) {
+        status = rs_cmd_trip(argc - 1, argv + 1, d);
+    } else if (!strcmp(cmd, "sweep")) {
+        status = rs_cmd_sweep(argc - 1, argv + 1, d);
+    } else if (!strcmp(cmd, "adjust")) {
+        status = rs_cmd_adjust(argc - 1, argv + 1, d);
     } else {
         status = rs_cli_usage_error(d, NULL, "unknown command \"%s\"", cmd);
     }

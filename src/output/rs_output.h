@@ -6,6 +6,8 @@
 #include <stdio.h>
 
 #include "rs_case.h"
+#include "rs_trip.h"
+#include "rs_trip_case.h"
 #include "rs_verify.h"
 
 /* Echo a case as understood, in SI (the run log). */
@@ -33,5 +35,46 @@ const char *rs_plot_terminal(const char *path);
  * file to write) and datadir (the script's folder, where its data lies).
  * RS_OK or RS_ERR_IO. */
 int rs_plot_run(const char *script, const char *figure, rs_diag *d);
+
+/* PATH without its extension, plus suffix ("out/fig.png", ".gp" -> "out/fig.gp"). */
+void rs_plot_sibling(char *out, size_t len, const char *path, const char *suffix);
+
+/* A line chart: series of (x, y) points; non-finite y are gaps. */
+typedef struct rs_xy_series {
+    const char *name;   /* legend text */
+    int n;
+    const double *x, *y;
+    const char *style;  /* gnuplot "with" clause; NULL = lines with points */
+    int on_y2;          /* 1: plot against the right-hand axis */
+} rs_xy_series;
+
+typedef struct rs_xy_chart {
+    const char *title, *xlabel, *ylabel, *y2label; /* y2label NULL: no second axis */
+    const char *key;                               /* gnuplot key position; NULL = top left */
+    int n_series;
+    const rs_xy_series *series;
+    int n_annotations;                             /* extra gnuplot lines (labels, arrows) */
+    const char *const *annotations;
+} rs_xy_chart;
+
+/* Write PATH.dat, PATH.gp and the figure.  RS_OK, RS_ERR_USAGE, RS_ERR_IO. */
+int rs_plot_xy(const char *path, const rs_xy_chart *chart, rs_diag *d);
+
+/* ---- trip ---- */
+/* Echo a trip case as understood, in SI. */
+void rs_trip_case_echo(FILE *f, const rs_trip_case *tc);
+/* Onsets, friction, (P30), snap and sequence. */
+void rs_trip_print_statics(FILE *f, const rs_trip_case *tc, const rs_trip_static *st);
+/* Trip speed by the paper's estimate and the simulation (either may be NULL). */
+void rs_trip_print_result(FILE *f, const rs_trip_estimate *e, const rs_trip_result *r);
+/* key,value,unit rows (inner_onset_rpm, pair_seated_onset_rpm, pair_at_top_onset_rpm,
+ * paper_trip_rpm, dynamic_trip_rpm, sequence, ...); e or r may be NULL. */
+int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                          const rs_trip_estimate *e, const rs_trip_result *r, rs_diag *d);
+/* Trajectory CSV: t_s,speed_rpm,q1_m,q2_m,q1dot_m_s,q2dot_m_s,stage,event. */
+int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d);
+/* Fig. 13a: plunger lifts against spindle speed with the stage boundaries. */
+int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_result *r, const rs_trip_traj *tr,
+                      rs_diag *d);
 
 #endif /* RS_OUTPUT_H */

@@ -9,14 +9,6 @@
 
 #define CURVE_POINTS 200
 
-/* PATH without its extension, plus suffix. */
-static void sibling(char *out, size_t len, const char *path, const char *suffix)
-{
-    const char *dot = strrchr(path, '.'), *slash = strrchr(path, '/');
-    size_t stem = (dot && (!slash || dot > slash)) ? (size_t)(dot - path) : strlen(path);
-    snprintf(out, len, "%.*s%s", (int)stem, path, suffix);
-}
-
 static void put(FILE *f, double x, int ok) { ok &&isfinite(x) ? fprintf(f, " %.10g", x) : fprintf(f, " ?"); }
 
 /* Data: for offset j, index 2j holds the FE points, index 2j+1 a fine
@@ -129,8 +121,8 @@ int rs_verify_plot(const char *path, const rs_case *c, const rs_verify_row *rows
     }
     int n_offset = c->n_offsets, n_speed = n / n_offset;
     char data[4200], script[4200];
-    sibling(data, sizeof data, path, ".dat");
-    sibling(script, sizeof script, path, ".gp");
+    rs_plot_sibling(data, sizeof data, path, ".dat");
+    rs_plot_sibling(script, sizeof script, path, ".gp");
     int status = write_data(data, c, rows, n_speed, n_offset, d);
     if (status == RS_OK) status = write_script(script, data, path, c, rows, n_offset, d);
     if (status == RS_OK) status = rs_plot_run(script, path, d);

@@ -1,0 +1,191 @@
+/* cmd_adjust.c: rotspring adjust: trip speed against the adjusting-bushing setting, and the setting for a target */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rs_output.h"
+
+typedef struct {
+    const char *case_path, *csv, *plot, *target;
+    int method;
+} adjust_args;
+
+static int parse_args(int argc, char **argv, adjust_args *a, rs_diag *d)
+{
+    memset(a, 0, sizeof *a);
+    a->method = RS_METHOD_DYNAMIC;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(arg, "--target") || !strcmp(arg, "--method") || !strcmp(arg, "--csv") || !strcmp(arg, "--plot")) {
+            if (!val) return rs_cli_usage_error(d, "adjust", "%s needs a value", arg);
+            i++;
+            if (!strcmp(arg, "--target")) a->target = val;
+            if (!strcmp(arg, "--method") && rs_cli_trip_method(d, "adjust", val, &a->method) != RS_OK)
+                return RS_ERR_USAGE;
+            if (!strcmp(arg, "--csv")) a->csv = val;
+            if (!strcmp(arg, "--plot")) a->plot = val;
+        } else if (arg[0] == '-' && arg[1]) {
+            return rs_cli_usage_error(d, "adjust", "unknown option \"%s\"", arg);
+        } else if (!a->case_path) {
+            a->case_path = arg;
+        } else {
+            return rs_cli_usage_error(d, "adjust", "more than one case file (\"%s\")", arg);
+        }
+    }
+    if (!a->case_path) return rs_cli_usage_error(d, "adjust", "missing CASE file");
+    if (a->plot && !rs_plot_terminal(a->plot))
+        return rs_cli_usage_error(d, "adjust", "--plot expects a .png, .svg or .pdf file (got \"%s\")", a->plot);
+    return RS_OK;
+}
+
+/* Screwing the bushing in by `turns` moves both plungers' rest position
+ * outward by turns x pitch: r_0 and d_1 grow, the inner spring (between the
+ * inner plunger and the outer plunger's cover) moves along unchanged, the
+ * outer spring's inward end moves out while its outward end stays on the shaft. */
+static void apply_turns(const rs_trip_case *base, double turns, rs_trip_case *tc)
+{
+    *tc = *base;
+    double shift = turns * base->thread_pitch;
+    rs_trip_params *p = &tc->params;
+    p->r_0 += shift;
+    p->d_1 += shift;
+    p->z2_in += shift;
+    p->z2_out += shift;
+    p->z1_in += shift;
+}
+
+/* Trip speed [rad/s] at a bushing setting; NAN when it does not trip. */
+static int trip_at(const rs_trip_case *base, int method, double turns, double *omega, rs_diag *d)
+{
+    rs_trip_case tc;
+    apply_turns(base, turns, &tc);
+    rs_trip_static st;
+    rs_trip_estimate e;
+    rs_trip_result r;
+    *omega = NAN;
+    int status = rs_cli_trip_point(&tc, method, &st, &e, &r, NULL, d);
+    if (status != RS_OK) return status;
+    if (method & RS_METHOD_DYNAMIC)
+        *omega = r.status == RS_OK ? r.omega_trip : NAN;
+    else
+        *omega = e.status == RS_OK ? e.omega_trip : NAN;
+    return RS_OK;
+}
+
+/* Bisection on the bracket [lo, hi] where trip speed - target changes sign. */
+static int solve_target(const rs_trip_case *tc, int method, double lo, double flo, double hi, double target,
+                        double *turns, double *omega, rs_diag *d)
+{
+    for (int it = 0; it < 60 && hi - lo > 1e-9 * (1 + fabs(lo)); it++) {
+        double mid = 0.5 * (lo + hi), w;
+        int status = trip_at(tc, method, mid, &w, d);
+        if (status != RS_OK) return status;
+        if (!isfinite(w)) return RS_ERR_NUMERIC;
+        if ((w - target > 0) == (flo > 0)) {
+            lo = mid;
+            flo = w - target;
+        } else {
+            hi = mid;
+        }
+    }
+    *turns = 0.5 * (lo + hi);
+    return trip_at(tc, method, *turns, omega, d);
+}
+
+int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
+{
+    adjust_args a;
+    int status = parse_args(argc, argv, &a, d);
+    if (status != RS_OK) return status;
+    rs_trip_case tc;
+    status = rs_trip_case_load(a.case_path, NULL, 0, &tc, d);
+    if (status != RS_OK) return status;
+    double target = tc.target;
+    char why[256];
+    if (a.target && rs_unit_parse(a.target, RS_DIM_ANGULAR_SPEED, &target, why, sizeof why) != RS_OK) {
+        rs_trip_case_free(&tc);
+        return rs_cli_usage_error(d, "adjust", "--target: %s (got \"%s\")", why, a.target);
+    }
+    if (!tc.has_adjustment) {
+        rs_diag_error(d, tc.path, 0, "adjustment", "missing group { thread_pitch = ...; turns = {...}; }");
+        rs_trip_case_free(&tc);
+        return RS_ERR_INPUT;
+    }
+    rs_cli_laws laws;
+    memset(&laws, 0, sizeof laws);
+    status = rs_cli_trip_laws(&tc, &laws, d);
+    int n = tc.n_turns;
+    double *x = calloc((size_t)n, sizeof *x), *y = calloc((size_t)n, sizeof *y);
+    if (!x || !y) status = RS_ERR_NOMEM;
+    if (status == RS_OK)
+        printf("Adjustment chart of %s: thread pitch %g mm, %s trip speed\n  %10s %12s %14s\n", tc.path,
+               tc.thread_pitch * 1e3, a.method & RS_METHOD_DYNAMIC ? "simulated" : "paper's estimate of the",
+               "turns", "shift mm", "trip rpm");
+    for (int i = 0; i < n && status == RS_OK; i++) {
+        double w;
+        x[i] = tc.turns[i];
+        status = trip_at(&tc, a.method, x[i], &w, d);
+        y[i] = w / RS_RPM;
+        if (status == RS_OK) printf("  %10.4f %12.4f %14.4f%s\n", x[i], x[i] * tc.thread_pitch * 1e3, y[i],
+                                    isfinite(w) ? "" : "  (no trip)");
+    }
+    int solved = 0;
+    double t_sol = 0, w_sol = 0;
+    if (status == RS_OK && target > 0) {
+        for (int i = 0; i + 1 < n && !solved; i++) {
+            if (!isfinite(y[i]) || !isfinite(y[i + 1])) continue;
+            double f0 = y[i] * RS_RPM - target, f1 = y[i + 1] * RS_RPM - target;
+            if (f0 == 0 || (f0 < 0) != (f1 < 0)) {
+                status = solve_target(&tc, a.method, x[i], f0, x[i + 1], target, &t_sol, &w_sol, d);
+                solved = status == RS_OK;
+            }
+        }
+        if (status == RS_OK && solved)
+            printf("\nTarget %.4f rpm: set the bushing to %.6f turns (%+.6f mm); trip speed there %.4f rpm\n",
+                   target / RS_RPM, t_sol, t_sol * tc.thread_pitch * 1e3, w_sol / RS_RPM);
+        else if (status == RS_OK) {
+            rs_diag_error(d, tc.path, 0, "adjustment.turns",
+                          "no setting in the turns range gives %.4f rpm (range %.4f .. %.4f rpm)", target / RS_RPM,
+                          y[0], y[n - 1]);
+            status = RS_ERR_PHYSICS;
+        }
+    }
+    if (status == RS_OK && a.csv) {
+        rs_outfile o;
+        status = rs_outfile_open(&o, a.csv, d);
+        if (status == RS_OK) {
+            fprintf(o.f, "turns,shift_m,trip_rpm\n");
+            for (int i = 0; i < n; i++) {
+                char b1[40], b2[40], b3[40];
+                fprintf(o.f, "%s,%s,%s\n", rs_fmt_g17(b1, 40, x[i]), rs_fmt_g17(b2, 40, x[i] * tc.thread_pitch),
+                        rs_fmt_g17(b3, 40, y[i]));
+            }
+            status = rs_outfile_commit(&o, d);
+            if (status == RS_OK) printf("CSV written to %s\n", a.csv);
+        }
+    }
+    if (status == RS_OK && a.plot) {
+        char ann[256];
+        const char *annp[1] = {ann};
+        if (solved)
+            snprintf(ann, sizeof ann, "set arrow from %.8g, graph 0 to %.8g, %.8g nohead dt 2 lc rgb \"#d62728\"\n"
+                                      "set label \"%.3f turns for %.0f rpm\" at %.8g, %.8g offset 1,1 tc rgb \"#d62728\"",
+                     t_sol, t_sol, w_sol / RS_RPM, t_sol, target / RS_RPM, t_sol, w_sol / RS_RPM);
+        rs_xy_series s[1] = {{"trip speed", n, x, y, NULL, 0}};
+        char xlabel[128];
+        snprintf(xlabel, sizeof xlabel, "adjusting bushing [turns of %g mm pitch, + = plungers outward]",
+                 tc.thread_pitch * 1e3);
+        rs_xy_chart chart = {"Adjustment chart: trip speed against bushing setting", xlabel, "trip speed [rpm]",
+                             NULL, "top right", 1, s, solved ? 1 : 0, annp};
+        status = rs_plot_xy(a.plot, &chart, d);
+        if (status == RS_OK) printf("Figure written to %s (gnuplot script and data beside it)\n", a.plot);
+    }
+    free(x);
+    free(y);
+    rs_cli_laws_free(&laws);
+    rs_trip_case_free(&tc);
+    return status;
+}

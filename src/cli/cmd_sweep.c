@@ -1,0 +1,166 @@
+/* cmd_sweep.c: rotspring sweep: trip speed against any numeric setting of a trip case */
+/* SPDX-License-Identifier: MIT */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rs_output.h"
+
+typedef struct {
+    const char *case_path, *set, *csv, *plot;
+    int method;
+    char key[256], unit[64];
+    double from, to;
+    int steps;
+} sweep_args;
+
+/* "3 mm" -> 3 and "mm"; "20" -> 20 and "". */
+static int split_value(const char *text, double *v, char *unit, size_t len)
+{
+    char *end;
+    *v = strtod(text, &end);
+    if (end == text || !isfinite(*v)) return RS_ERR_USAGE;
+    while (isspace((unsigned char)*end)) end++;
+    snprintf(unit, len, "%s", end);
+    return RS_OK;
+}
+
+static int parse_set(sweep_args *a, rs_diag *d)
+{
+    const char *eq = strchr(a->set, '=');
+    if (!eq || eq == a->set || (size_t)(eq - a->set) >= sizeof a->key)
+        return rs_cli_usage_error(d, "sweep", "--set expects KEY=FROM:TO:STEPS (got \"%s\")", a->set);
+    snprintf(a->key, sizeof a->key, "%.*s", (int)(eq - a->set), a->set);
+    char buf[512], from_unit[64], to_unit[64];
+    snprintf(buf, sizeof buf, "%s", eq + 1);
+    char *c1 = strchr(buf, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    if (!c1 || !c2) return rs_cli_usage_error(d, "sweep", "--set expects KEY=FROM:TO:STEPS (got \"%s\")", a->set);
+    *c1 = *c2 = '\0';
+    if (split_value(buf, &a->from, from_unit, sizeof from_unit) != RS_OK ||
+        split_value(c1 + 1, &a->to, to_unit, sizeof to_unit) != RS_OK)
+        return rs_cli_usage_error(d, "sweep", "--set: FROM and TO must be numbers, optionally with a unit");
+    if (strcmp(from_unit, to_unit) != 0)
+        return rs_cli_usage_error(d, "sweep", "--set: FROM and TO must have the same unit (\"%s\", \"%s\")",
+                                  from_unit, to_unit);
+    snprintf(a->unit, sizeof a->unit, "%s", from_unit);
+    return rs_cli_parse_int(d, "sweep", "--set STEPS", c2 + 1, 2, 10000, &a->steps);
+}
+
+static int parse_args(int argc, char **argv, sweep_args *a, rs_diag *d)
+{
+    memset(a, 0, sizeof *a);
+    a->method = RS_METHOD_PAPER | RS_METHOD_DYNAMIC;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(arg, "--set") || !strcmp(arg, "--method") || !strcmp(arg, "--csv") || !strcmp(arg, "--plot")) {
+            if (!val) return rs_cli_usage_error(d, "sweep", "%s needs a value", arg);
+            i++;
+            if (!strcmp(arg, "--set")) {
+                if (a->set) return rs_cli_usage_error(d, "sweep", "one --set per sweep");
+                a->set = val;
+            }
+            if (!strcmp(arg, "--method") && rs_cli_trip_method(d, "sweep", val, &a->method) != RS_OK)
+                return RS_ERR_USAGE;
+            if (!strcmp(arg, "--csv")) a->csv = val;
+            if (!strcmp(arg, "--plot")) a->plot = val;
+        } else if (arg[0] == '-' && arg[1]) {
+            return rs_cli_usage_error(d, "sweep", "unknown option \"%s\"", arg);
+        } else if (!a->case_path) {
+            a->case_path = arg;
+        } else {
+            return rs_cli_usage_error(d, "sweep", "more than one case file (\"%s\")", arg);
+        }
+    }
+    if (!a->case_path) return rs_cli_usage_error(d, "sweep", "missing CASE file");
+    if (!a->set) return rs_cli_usage_error(d, "sweep", "missing --set KEY=FROM:TO:STEPS");
+    if (a->plot && !rs_plot_terminal(a->plot))
+        return rs_cli_usage_error(d, "sweep", "--plot expects a .png, .svg or .pdf file (got \"%s\")", a->plot);
+    return parse_set(a, d);
+}
+
+static void csv_cell(FILE *f, double v, int ok)
+{
+    char buf[40];
+    fprintf(f, ",%s", ok && isfinite(v) ? rs_fmt_g17(buf, sizeof buf, v) : "");
+}
+
+int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
+{
+    sweep_args a;
+    int status = parse_args(argc, argv, &a, d);
+    if (status != RS_OK) return status;
+    int n = a.steps;
+    double *x = calloc((size_t)n, sizeof *x), *yp = calloc((size_t)n, sizeof *yp),
+           *yd = calloc((size_t)n, sizeof *yd), *yo = calloc((size_t)n, sizeof *yo);
+    char (*seq)[48] = calloc((size_t)n, sizeof *seq);
+    if (!x || !yp || !yd || !yo || !seq) status = RS_ERR_NOMEM;
+    printf("Sweep of %s from %g to %g %s in %d steps (case %s)\n", a.key, a.from, a.to, a.unit, n, a.case_path);
+    printf("  %14s %14s %14s %14s  %s\n", a.unit[0] ? a.unit : "value (SI)", "inner onset rpm", "paper rpm",
+           "dynamic rpm", "sequence");
+    for (int i = 0; i < n && status == RS_OK; i++) {
+        x[i] = a.from + (a.to - a.from) * i / (n - 1);
+        char value[128];
+        snprintf(value, sizeof value, "%.17g%s%s", x[i], a.unit[0] ? " " : "", a.unit);
+        rs_case_override ov = {a.key, value};
+        rs_trip_case tc;
+        status = rs_trip_case_load(a.case_path, &ov, 1, &tc, d);
+        if (status != RS_OK) {
+            rs_diag_error(d, a.case_path, 0, a.key, "the sweep value %s makes the case invalid (see above)", value);
+            break;
+        }
+        rs_cli_laws laws;
+        memset(&laws, 0, sizeof laws);
+        status = rs_cli_trip_laws(&tc, &laws, d);
+        rs_trip_static st;
+        rs_trip_estimate e;
+        rs_trip_result r;
+        if (status == RS_OK) status = rs_cli_trip_point(&tc, a.method, &st, &e, &r, NULL, d);
+        if (status == RS_OK) {
+            yo[i] = st.inner.status == RS_OK ? st.inner.omega / RS_RPM : NAN;
+            yp[i] = (a.method & RS_METHOD_PAPER) && e.status == RS_OK ? e.omega_trip / RS_RPM : NAN;
+            yd[i] = (a.method & RS_METHOD_DYNAMIC) && r.status == RS_OK ? r.omega_trip / RS_RPM : NAN;
+            snprintf(seq[i], sizeof seq[i], "%s", rs_trip_sequence_name(st.sequence));
+            printf("  %14.6g %14.4f %14.4f %14.4f  %s\n", x[i], yo[i], yp[i], yd[i], seq[i]);
+        }
+        rs_cli_laws_free(&laws);
+        rs_trip_case_free(&tc);
+    }
+    if (status == RS_OK && a.csv) {
+        rs_outfile o;
+        status = rs_outfile_open(&o, a.csv, d);
+        if (status == RS_OK) {
+            fprintf(o.f, "%s [%s],inner_onset_rpm,paper_trip_rpm,dynamic_trip_rpm,sequence\n", a.key,
+                    a.unit[0] ? a.unit : "SI");
+            for (int i = 0; i < n; i++) {
+                char buf[40];
+                fprintf(o.f, "%s", rs_fmt_g17(buf, sizeof buf, x[i]));
+                csv_cell(o.f, yo[i], 1);
+                csv_cell(o.f, yp[i], 1);
+                csv_cell(o.f, yd[i], 1);
+                fprintf(o.f, ",%s\n", seq[i]);
+            }
+            status = rs_outfile_commit(&o, d);
+            if (status == RS_OK) printf("\nCSV written to %s\n", a.csv);
+        }
+    }
+    if (status == RS_OK && a.plot) {
+        char xlabel[400], title[400];
+        snprintf(xlabel, sizeof xlabel, "%s%s%s%s", a.key, a.unit[0] ? " [" : "", a.unit, a.unit[0] ? "]" : "");
+        snprintf(title, sizeof title, "Trip speed against %s", a.key);
+        rs_xy_series s[3] = {{"time-domain simulation", n, x, yd, NULL, 0},
+                             {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0},
+                             {"inner plunger onset {/Symbol w}_2", n, x, yo, "lines lw 1.5 dt 3 lc rgb \"#555555\"", 0}};
+        rs_xy_chart chart = {title, xlabel, "speed [rpm]", NULL, "top left", 3, s, 0, NULL};
+        status = rs_plot_xy(a.plot, &chart, d);
+        if (status == RS_OK) printf("Figure written to %s (gnuplot script and data beside it)\n", a.plot);
+    }
+    free(x);
+    free(yp);
+    free(yd);
+    free(yo);
+    free(seq);
+    return status;
+}

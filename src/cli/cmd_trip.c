@@ -1,0 +1,133 @@
+/* cmd_trip.c: rotspring trip: onsets, sequence and trip speed of a double-plunger trip bolt */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rs_output.h"
+
+typedef struct {
+    const char *case_path, *csv, *plot, *summary;
+    int method;
+} trip_args;
+
+static int parse_args(int argc, char **argv, trip_args *a, rs_diag *d)
+{
+    memset(a, 0, sizeof *a);
+    a->method = RS_METHOD_PAPER | RS_METHOD_DYNAMIC;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(arg, "--method") || !strcmp(arg, "--csv") || !strcmp(arg, "--plot") ||
+            !strcmp(arg, "--summary")) {
+            if (!val) return rs_cli_usage_error(d, "trip", "%s needs a value", arg);
+            i++;
+            if (!strcmp(arg, "--method") && rs_cli_trip_method(d, "trip", val, &a->method) != RS_OK)
+                return RS_ERR_USAGE;
+            if (!strcmp(arg, "--csv")) a->csv = val;
+            if (!strcmp(arg, "--plot")) a->plot = val;
+            if (!strcmp(arg, "--summary")) a->summary = val;
+        } else if (arg[0] == '-' && arg[1]) {
+            return rs_cli_usage_error(d, "trip", "unknown option \"%s\"", arg);
+        } else if (!a->case_path) {
+            a->case_path = arg;
+        } else {
+            return rs_cli_usage_error(d, "trip", "more than one case file (\"%s\")", arg);
+        }
+    }
+    if (!a->case_path) return rs_cli_usage_error(d, "trip", "missing CASE file");
+    if (a->plot && !rs_plot_terminal(a->plot))
+        return rs_cli_usage_error(d, "trip", "--plot expects a .png, .svg or .pdf file (got \"%s\")", a->plot);
+    if ((a->csv || a->plot) && !(a->method & RS_METHOD_DYNAMIC))
+        return rs_cli_usage_error(d, "trip", "--csv and --plot need the dynamic method (the trajectory)");
+    return RS_OK;
+}
+
+/* Trip speed against spindle acceleration (Fig. 13b) for a case with several. */
+static int beta_table(const rs_trip_case *base, int method, const char *plot, rs_diag *d)
+{
+    int n = base->n_accel;
+    double *x = calloc((size_t)n, sizeof *x), *yp = calloc((size_t)n, sizeof *yp), *yd = calloc((size_t)n, sizeof *yd);
+    int status = (x && yp && yd) ? RS_OK : RS_ERR_NOMEM;
+    printf("\nTrip speed against spindle acceleration (Fig. 13b)\n  %14s %14s %14s\n", "beta rad/s^2",
+           "paper rpm", "dynamic rpm");
+    for (int i = 0; i < n && status == RS_OK; i++) {
+        rs_trip_case tc = *base;
+        tc.params.beta = base->accel[i];
+        rs_trip_static st;
+        rs_trip_estimate e;
+        rs_trip_result r;
+        status = rs_cli_trip_point(&tc, method, &st, &e, &r, NULL, d);
+        x[i] = base->accel[i];
+        yp[i] = e.status == RS_OK ? e.omega_trip / RS_RPM : NAN;
+        yd[i] = r.status == RS_OK ? r.omega_trip / RS_RPM : NAN;
+        printf("  %14.6g %14.4f %14.4f\n", x[i], yp[i], yd[i]);
+    }
+    if (status == RS_OK && plot) {
+        char path[4200];
+        rs_plot_sibling(path, sizeof path, plot, "");
+        strncat(path, "_beta", sizeof path - strlen(path) - 1);
+        const char *ext = strrchr(plot, '.');
+        strncat(path, ext ? ext : ".png", sizeof path - strlen(path) - 1);
+        rs_xy_series s[2] = {{"time-domain simulation", n, x, yd, NULL, 0},
+                             {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0}};
+        rs_xy_chart chart = {"Trip speed against spindle acceleration", "spindle acceleration {/Symbol b} [rad/s^2]",
+                             "trip speed [rpm]", NULL, "top left", 2, s, 0, NULL};
+        status = rs_plot_xy(path, &chart, d);
+        if (status == RS_OK) printf("Figure written to %s\n", path);
+    }
+    free(x);
+    free(yp);
+    free(yd);
+    return status;
+}
+
+int rs_cmd_trip(int argc, char **argv, rs_diag *d)
+{
+    trip_args a;
+    int status = parse_args(argc, argv, &a, d);
+    if (status != RS_OK) return status;
+    rs_trip_case tc;
+    status = rs_trip_case_load(a.case_path, NULL, 0, &tc, d);
+    if (status != RS_OK) return status;
+    rs_cli_laws laws;
+    memset(&laws, 0, sizeof laws);
+    status = rs_cli_trip_laws(&tc, &laws, d);
+    rs_trip_traj traj;
+    rs_trip_traj_init(&traj);
+    rs_trip_static st;
+    rs_trip_estimate e;
+    rs_trip_result r;
+    if (status == RS_OK) {
+        rs_trip_case_echo(stdout, &tc);
+        status = rs_cli_trip_point(&tc, a.method, &st, &e, &r, (a.csv || a.plot) ? &traj : NULL, d);
+    }
+    if (status == RS_OK) {
+        rs_trip_print_statics(stdout, &tc, &st);
+        rs_trip_print_result(stdout, a.method & RS_METHOD_PAPER ? &e : NULL,
+                             a.method & RS_METHOD_DYNAMIC ? &r : NULL);
+        if ((a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK)
+            rs_diag_warning(d, tc.path, 0, "spindle", "the plungers did not trip: %s", rs_strerror(r.status));
+    }
+    if (status == RS_OK && a.summary) {
+        status = rs_trip_write_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL,
+                                       a.method & RS_METHOD_DYNAMIC ? &r : NULL, d);
+        if (status == RS_OK) printf("\nSummary written to %s\n", a.summary);
+    }
+    if (status == RS_OK && a.csv) {
+        status = rs_trip_write_traj(a.csv, &traj, d);
+        if (status == RS_OK) printf("Trajectory written to %s (%zu samples)\n", a.csv, traj.n);
+    }
+    if (status == RS_OK && a.plot) {
+        status = rs_trip_plot_traj(a.plot, &tc, &r, &traj, d);
+        if (status == RS_OK) printf("Figure written to %s (gnuplot script and data beside it)\n", a.plot);
+    }
+    if (status == RS_OK && tc.n_accel > 1) status = beta_table(&tc, a.method, a.plot, d);
+    /* no trip (or a spring's critical speed) is a physics refusal: exit 5 */
+    if (status == RS_OK && (a.method & RS_METHOD_DYNAMIC) && r.status > 0) status = r.status;
+    rs_trip_traj_free(&traj);
+    rs_cli_laws_free(&laws);
+    rs_trip_case_free(&tc);
+    return status;
+}

@@ -1,0 +1,59 @@
+/* trip_common.c: what the trip, sweep and adjust commands share: spring laws and one trip evaluation */
+/* SPDX-License-Identifier: MIT */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+int rs_cli_trip_method(rs_diag *d, const char *command, const char *text, int *method)
+{
+    if (!strcmp(text, "paper"))
+        *method = RS_METHOD_PAPER;
+    else if (!strcmp(text, "dynamic"))
+        *method = RS_METHOD_DYNAMIC;
+    else if (!strcmp(text, "both"))
+        *method = RS_METHOD_PAPER | RS_METHOD_DYNAMIC;
+    else
+        return rs_cli_usage_error(d, command, "--method expects paper, dynamic or both (got \"%s\")", text);
+    return RS_OK;
+}
+
+int rs_cli_trip_laws(rs_trip_case *tc, rs_cli_laws *laws, rs_diag *d)
+{
+    rs_trip_params *p = &tc->params;
+    const rs_spring *inner = &tc->springs[tc->inner_spring], *outer = &tc->springs[tc->outer_spring];
+    switch (tc->spring_model) {
+    case RS_SPRINGS_STATIC:
+        laws->linear[0] = rs_trip_linear_from_spring(inner);
+        laws->linear[1] = rs_trip_linear_from_spring(outer);
+        p->spring_2 = rs_trip_law_static(&laws->linear[0]);
+        p->spring_1 = rs_trip_law_static(&laws->linear[1]);
+        return RS_OK;
+    case RS_SPRINGS_CLOSED_FORM:
+        p->spring_2 = rs_trip_law_closed_form(inner);
+        p->spring_1 = rs_trip_law_closed_form(outer);
+        return RS_OK;
+    case RS_SPRINGS_CURVES:
+        return rs_cli_curve_laws(tc, laws, d);
+    }
+    return RS_ERR_INPUT;
+}
+
+int rs_cli_trip_point(const rs_trip_case *tc, int method, rs_trip_static *st, rs_trip_estimate *e,
+                      rs_trip_result *r, rs_trip_traj *traj, rs_diag *d)
+{
+    rs_trip *t = rs_trip_alloc(&tc->params, d);
+    if (!t) return RS_ERR_INPUT;
+    *st = *rs_trip_get_static(t);
+    int status = RS_OK;
+    memset(e, 0, sizeof *e);
+    memset(r, 0, sizeof *r);
+    e->status = r->status = RS_ERR_PHYSICS;
+    if (method & RS_METHOD_PAPER) rs_trip_paper_estimate(rs_trip_get_params(t), st, e, d);
+    if (method & RS_METHOD_DYNAMIC) {
+        int rs = rs_trip_run(t, r, traj);
+        if (rs < 0 && rs != RS_ERR_PHYSICS) status = rs;
+    }
+    rs_trip_free(t);
+    return status;
+}

@@ -1,0 +1,209 @@
+/* trip_out.c: trip report, summary CSV, trajectory CSV and the Fig. 13a displacement plot */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_output.h"
+
+static double rpm(double w) { return w / RS_RPM; }
+
+void rs_trip_case_echo(FILE *f, const rs_trip_case *tc)
+{
+    const rs_trip_params *p = &tc->params;
+    fprintf(f, "Trip case %s, as understood (SI):\n", tc->path);
+    for (int i = 0; i < tc->n_springs; i++) {
+        const rs_spring *s = &tc->springs[i];
+        fprintf(f, "  spring \"%s\": k = %.6g N/m, m_s = %.6g kg, L_0 = %.6g m, L = %.6g m, omega_c = %.6g rad/s\n",
+                s->name, s->rate, s->mass, s->free_length, s->installed_length, rs_spring_critical_speed(s));
+    }
+    fprintf(f, "  inner plunger: m_h2 = %.6g kg, r_0 = %.6g m, x_max = %.6g m, mu_2 = %g, spring \"%s\" ends at z = %.6g .. %.6g m\n",
+            p->m_h2, p->r_0, p->x_max, p->mu_2, tc->springs[tc->inner_spring].name, p->z2_in, p->z2_out);
+    fprintf(f, "  outer plunger: m_h1 = %.6g kg, d_1 = %.6g m, H = %.6g m, mu_1 = %g, spring \"%s\" ends at z = %.6g .. %.6g m\n",
+            p->m_h1, p->d_1, p->stroke, p->mu_1, tc->springs[tc->outer_spring].name, p->z1_in, p->z1_out);
+    fprintf(f, "  spindle: omega_0 = %.6g rad/s, beta = %.6g rad/s^2%s; springs: %s\n", p->omega_0, p->beta,
+            tc->n_accel > 1 ? " (first of several)" : "",
+            tc->spring_model == RS_SPRINGS_STATIC   ? "static (k l, no rotation)"
+            : tc->spring_model == RS_SPRINGS_CURVES ? "FE curves"
+                                                    : "closed form (theory 2)");
+}
+
+static const char *onset_text(char *buf, size_t len, const rs_trip_onset *o)
+{
+    if (o->status == RS_OK)
+        snprintf(buf, len, "%12.4f %11.5f %6d", rpm(o->omega), o->omega, o->iterations);
+    else
+        snprintf(buf, len, "%12s %11s %6s  (%s)", "-", "-", "-", rs_strerror(o->status));
+    return buf;
+}
+
+static const char *fp_text(char *buf, size_t len, const rs_trip_onset *o)
+{
+    if (o->status == RS_OK && o->fp_status == RS_OK)
+        snprintf(buf, len, "%12.4f %5d", rpm(o->omega_fp), o->fp_iterations);
+    else if (o->status == RS_OK)
+        snprintf(buf, len, "%12s %5s", "no conv.", "-");
+    else
+        buf[0] = '\0';
+    return buf;
+}
+
+void rs_trip_print_statics(FILE *f, const rs_trip_case *tc, const rs_trip_static *st)
+{
+    char a[160], b[80];
+    const rs_trip_params *p = &tc->params;
+    fprintf(f, "\nStatic onsets (beta = %g rad/s^2; root to 1e-10 relative; the paper's fixed point to 0.01 rad/s)\n",
+            p->beta);
+    fprintf(f, "  %-34s %12s %11s %6s %12s %5s\n", "onset", "rpm", "rad/s", "iter", "fixed-pt rpm", "iter");
+    fprintf(f, "  %-34s %s %s\n", "inner plunger starts (omega_2)", onset_text(a, sizeof a, &st->inner),
+            fp_text(b, sizeof b, &st->inner));
+    fprintf(f, "  %-34s %s %s\n", "pair starts, inner seated", onset_text(a, sizeof a, &st->pair_seated),
+            fp_text(b, sizeof b, &st->pair_seated));
+    fprintf(f, "  %-34s %s %s\n", "pair starts, inner at the top", onset_text(a, sizeof a, &st->pair_top),
+            fp_text(b, sizeof b, &st->pair_top));
+    fprintf(f, "  %-34s %s\n", "inner held static at its top", onset_text(a, sizeof a, &st->inner_top));
+    fprintf(f, "  %-34s %s\n", "pair held static at full stroke", onset_text(a, sizeof a, &st->pair_stroke));
+    fprintf(f, "  friction at rest: inner f_2 = %.6g N, outer f_1 = %.6g N (mu x Euler force)\n", st->f_2, st->f_1);
+    fprintf(f, "  (P30) outer plunger during the inner travel: %s (largest net outward force %.6g N at q2 = %.4g mm)\n",
+            st->p30 ? "LIFTS" : "stays", st->p30_margin, st->p30_q2 * 1e3);
+    fprintf(f, "  inner plunger snaps: %s (m_h2 omega_2^2 = %.6g N/mm against spin-softened rate %.6g N/mm)\n",
+            st->inner_snaps ? "yes" : "NO", p->m_h2 * st->inner.omega * st->inner.omega * 1e-3, st->k2_eff * 1e-3);
+    fprintf(f, "  sequence: %s\n", rs_trip_sequence_name(st->sequence));
+    if (st->status == RS_OK)
+        fprintf(f, "  quasi-static trip speed (beta -> 0): %.4f rpm\n", rpm(st->omega_trip));
+}
+
+void rs_trip_print_result(FILE *f, const rs_trip_estimate *e, const rs_trip_result *r)
+{
+    fprintf(f, "\nTrip speed\n");
+    if (e) {
+        if (e->status == RS_OK)
+            fprintf(f, "  paper's estimate (P34-P41)  %12.4f rpm  (t_2 = %.6g ms inner travel, t_1 = %.6g ms both over H)\n",
+                    rpm(e->omega_trip), e->t_2 * 1e3, e->t_1 * 1e3);
+        else
+            fprintf(f, "  paper's estimate (P34-P41)  not available: %s\n", rs_strerror(e->status));
+    }
+    if (r) {
+        if (r->status == RS_OK)
+            fprintf(f, "  time-domain simulation      %12.4f rpm  (t = %.6g s after the start)\n", rpm(r->omega_trip),
+                    r->t_trip);
+        else
+            fprintf(f, "  time-domain simulation      no trip: %s (ran to %.4f rpm, t = %.6g s)\n",
+                    rs_strerror(r->status), rpm(r->omega_last), r->t_last);
+        fprintf(f, "  stages (Fig. 13a):\n");
+        for (int s = 0; s < RS_STAGE_COUNT; s++)
+            if (r->stage_reached[s])
+                fprintf(f, "    %-40s from t = %10.6f s at %10.4f rpm\n", rs_trip_stage_name((rs_trip_stage)s),
+                        r->t_stage[s], rpm(r->omega_stage[s]));
+        if (r->inner_lifted)
+            fprintf(f, "    inner plunger leaves its seat           t = %10.6f s at %10.4f rpm\n", r->t_inner_lift,
+                    rpm(r->omega_inner_lift));
+        if (r->inner_topped)
+            fprintf(f, "    inner plunger reaches the cavity top    t = %10.6f s at %10.4f rpm\n", r->t_inner_top,
+                    rpm(r->omega_inner_top));
+        if (r->outer_lifted)
+            fprintf(f, "    outer plunger leaves its seat           t = %10.6f s at %10.4f rpm\n", r->t_outer_lift,
+                    rpm(r->omega_outer_lift));
+        fprintf(f, "  dynamic sequence: %s; %ld steps, %ld mode changes, %ld impacts (%.3g J lost)\n",
+                rs_trip_sequence_name(r->sequence), r->n_steps, r->n_events, r->n_impacts, r->impact_loss);
+    }
+}
+
+static void kv(FILE *f, const char *key, double v, int ok, const char *unit)
+{
+    char buf[40];
+    fprintf(f, "%s,%s,%s\n", key, ok && isfinite(v) ? rs_fmt_g17(buf, sizeof buf, v) : "", unit);
+}
+
+int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                          const rs_trip_estimate *e, const rs_trip_result *r, rs_diag *d)
+{
+    rs_outfile o;
+    if (rs_outfile_open(&o, path, d) != RS_OK) return RS_ERR_IO;
+    FILE *f = o.f;
+    fprintf(f, "key,value,unit\n");
+    kv(f, "inner_onset_rpm", rpm(st->inner.omega), st->inner.status == RS_OK, "rpm");
+    kv(f, "pair_seated_onset_rpm", rpm(st->pair_seated.omega), st->pair_seated.status == RS_OK, "rpm");
+    kv(f, "pair_at_top_onset_rpm", rpm(st->pair_top.omega), st->pair_top.status == RS_OK, "rpm");
+    kv(f, "paper_trip_rpm", e ? rpm(e->omega_trip) : 0, e && e->status == RS_OK, "rpm");
+    kv(f, "dynamic_trip_rpm", r ? rpm(r->omega_trip) : 0, r && r->status == RS_OK, "rpm");
+    fprintf(f, "sequence,%s,\n", rs_trip_sequence_name(st->sequence));
+    kv(f, "quasi_static_trip_rpm", rpm(st->omega_trip), st->status == RS_OK, "rpm");
+    kv(f, "inner_onset_fixed_point_rpm", rpm(st->inner.omega_fp), st->inner.fp_status == RS_OK, "rpm");
+    kv(f, "inner_onset_fixed_point_iterations", st->inner.fp_iterations, st->inner.fp_status == RS_OK, "");
+    kv(f, "inner_snaps", st->inner_snaps, 1, "");
+    kv(f, "p30_outer_lifts_during_inner_travel", st->p30, 1, "");
+    kv(f, "acceleration_rad_s2", tc->params.beta, 1, "rad/s^2");
+    if (e && e->status == RS_OK) {
+        kv(f, "paper_t2_s", e->t_2, 1, "s");
+        kv(f, "paper_t1_s", e->t_1, 1, "s");
+    }
+    if (r) {
+        fprintf(f, "dynamic_sequence,%s,\n", rs_trip_sequence_name(r->sequence));
+        kv(f, "dynamic_trip_time_s", r->t_trip, r->status == RS_OK, "s");
+        kv(f, "inner_top_rpm", rpm(r->omega_inner_top), r->inner_topped, "rpm");
+        kv(f, "outer_lift_rpm", rpm(r->omega_outer_lift), r->outer_lifted, "rpm");
+    }
+    return rs_outfile_commit(&o, d);
+}
+
+int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d)
+{
+    rs_outfile o;
+    if (rs_outfile_open(&o, path, d) != RS_OK) return RS_ERR_IO;
+    fprintf(o.f, "t_s,speed_rpm,q1_m,q2_m,q1dot_m_s,q2dot_m_s,stage,event\n");
+    char b[6][40];
+    for (size_t i = 0; i < tr->n; i++) {
+        const rs_trip_sample *s = &tr->s[i];
+        fprintf(o.f, "%s,%s,%s,%s,%s,%s,%s,%d\n", rs_fmt_g17(b[0], 40, s->t), rs_fmt_g17(b[1], 40, rpm(s->omega)),
+                rs_fmt_g17(b[2], 40, s->q1), rs_fmt_g17(b[3], 40, s->q2), rs_fmt_g17(b[4], 40, s->q1dot),
+                rs_fmt_g17(b[5], 40, s->q2dot), rs_trip_stage_name((rs_trip_stage)s->stage), s->event);
+    }
+    return rs_outfile_commit(&o, d);
+}
+
+int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_result *r, const rs_trip_traj *tr,
+                      rs_diag *d)
+{
+    size_t n = tr->n;
+    double *x = malloc((n ? n : 1) * sizeof *x), *y1 = malloc((n ? n : 1) * sizeof *y1),
+           *y2 = malloc((n ? n : 1) * sizeof *y2);
+    if (!x || !y1 || !y2) {
+        free(x);
+        free(y1);
+        free(y2);
+        return RS_ERR_NOMEM;
+    }
+    for (size_t i = 0; i < n; i++) {
+        x[i] = rpm(tr->s[i].omega);
+        y1[i] = tr->s[i].q1 * 1e3;
+        y2[i] = (tr->s[i].q1 + tr->s[i].q2) * 1e3;
+    }
+    rs_xy_series series[2] = {
+        {"outer plunger lift q_1", (int)n, x, y1, "lines lw 2.5 lc rgb \"#1f77b4\"", 0},
+        {"inner plunger lift q_1 + q_2", (int)n, x, y2, "lines lw 2.5 lc rgb \"#d62728\"", 0},
+    };
+    char title[256], ann[RS_STAGE_COUNT][200];
+    const char *ann_ptr[RS_STAGE_COUNT];
+    int n_ann = 0;
+    static const char *letters = "abcd";
+    for (int s = 0; s < RS_STAGE_COUNT; s++)
+        if (r->stage_reached[s]) {
+            snprintf(ann[n_ann], sizeof ann[n_ann],
+                     "set arrow from %.8g, graph 0 to %.8g, graph 1 nohead dt 3 lc rgb \"#888888\"\n"
+                     "set label \"(%c)\" at %.8g, graph 0.95 offset 0.5,0 tc rgb \"#555555\"",
+                     rpm(r->omega_stage[s]), rpm(r->omega_stage[s]), letters[s], rpm(r->omega_stage[s]));
+            ann_ptr[n_ann] = ann[n_ann];
+            n_ann++;
+        }
+    snprintf(title, sizeof title, "Plunger lifts against spindle speed (beta = %g rad/s^2, %s springs)", tc->params.beta,
+             tc->spring_model == RS_SPRINGS_STATIC ? "static" : tc->spring_model == RS_SPRINGS_CURVES ? "FE-curve" : "closed-form");
+    rs_xy_chart chart = {title, "spindle speed [rpm]", "displacement from rest [mm]", NULL, "top left", 2, series,
+                         n_ann, ann_ptr};
+    int status = rs_plot_xy(path, &chart, d);
+    free(x);
+    free(y1);
+    free(y2);
+    return status;
+}
