@@ -11,8 +11,7 @@
 /* Steel wire of the inner spring: d = 1.6 mm.  A short element (24 per
  * coil of D = 12 mm: L = 1.57 mm, Phi about 2.3: shear dominates) and a
  * slender one (L = 50 d, Phi about 1e-3). */
-static rs_section steel(void)
-{
+static rs_section steel(void) {
     rs_section s;
     rs_section_circle(1.6e-3, 206e9, 0.3, 7850.0, &s);
     return s;
@@ -21,38 +20,37 @@ static rs_section steel(void)
 static const double X1[3] = {3.0e-3, -1.0e-3, 2.0e-3};
 static const double DIRS[3][3] = {{0.6, 0.0, 0.8}, {-0.3, 0.9, 0.2}, {0.0, 0.0, 1.0}};
 
-static void element_end(const double dir[3], double length, double x2[3])
-{
+static void element_end(const double dir[3], double length, double x2[3]) {
     double n = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-    for (int i = 0; i < 3; i++) x2[i] = X1[i] + length * dir[i] / n;
+    for (int i = 0; i < 3; i++)
+        x2[i] = X1[i] + length * dir[i] / n;
 }
 
-static double max_abs(const double *a, int n)
-{
+static double max_abs(const double *a, int n) {
     double m = 0.0;
-    for (int i = 0; i < n; i++) m = fmax(m, fabs(a[i]));
+    for (int i = 0; i < n; i++)
+        m = fmax(m, fabs(a[i]));
     return m;
 }
 
-static void matvec12(const double *k, const double *u, double *y)
-{
+static void matvec12(const double *k, const double *u, double *y) {
     for (int i = 0; i < 12; i++) {
         y[i] = 0.0;
-        for (int j = 0; j < 12; j++) y[i] += k[12 * i + j] * u[j];
+        for (int j = 0; j < 12; j++)
+            y[i] += k[12 * i + j] * u[j];
     }
 }
 
-static double quad12(const double *k, const double *u)
-{
+static double quad12(const double *k, const double *u) {
     double y[12], s = 0.0;
     matvec12(k, u, y);
-    for (int i = 0; i < 12; i++) s += u[i] * y[i];
+    for (int i = 0; i < 12; i++)
+        s += u[i] * y[i];
     return s;
 }
 
 /* Cyclic Jacobi eigenvalues of a symmetric n x n matrix (n <= 12). */
-static void jacobi_eigenvalues(const double *a_in, int n, double *lambda)
-{
+static void jacobi_eigenvalues(const double *a_in, int n, double *lambda) {
     double a[144];
     memcpy(a, a_in, (size_t)(n * n) * sizeof *a);
     for (int sweep = 0; sweep < 100; sweep++) {
@@ -83,7 +81,8 @@ static void jacobi_eigenvalues(const double *a_in, int n, double *lambda)
                 }
             }
     }
-    for (int i = 0; i < n; i++) lambda[i] = a[n * i + i];
+    for (int i = 0; i < n; i++)
+        lambda[i] = a[n * i + i];
     for (int i = 1; i < n; i++) /* sort ascending */
         for (int j = i; j > 0 && lambda[j] < lambda[j - 1]; j--) {
             double t = lambda[j];
@@ -93,11 +92,11 @@ static void jacobi_eigenvalues(const double *a_in, int n, double *lambda)
 }
 
 /* Solve the 6 x 6 system of node 2 (node 1 clamped) by Gaussian elimination. */
-static void solve_node2(const double *k, const double f[6], double u[6])
-{
+static void solve_node2(const double *k, const double f[6], double u[6]) {
     double a[6][7];
     for (int i = 0; i < 6; i++) {
-        for (int j = 0; j < 6; j++) a[i][j] = k[12 * (6 + i) + 6 + j];
+        for (int j = 0; j < 6; j++)
+            a[i][j] = k[12 * (6 + i) + 6 + j];
         a[i][6] = f[i];
     }
     for (int c = 0; c < 6; c++) {
@@ -111,19 +110,20 @@ static void solve_node2(const double *k, const double f[6], double u[6])
         }
         for (int r = c + 1; r < 6; r++) {
             double f_rc = a[r][c] / a[c][c];
-            for (int j = c; j < 7; j++) a[r][j] -= f_rc * a[c][j];
+            for (int j = c; j < 7; j++)
+                a[r][j] -= f_rc * a[c][j];
         }
     }
     for (int i = 5; i >= 0; i--) {
         double s = a[i][6];
-        for (int j = i + 1; j < 6; j++) s -= a[i][j] * u[j];
+        for (int j = i + 1; j < 6; j++)
+            s -= a[i][j] * u[j];
         u[i] = s / a[i][i];
     }
 }
 
 /* ---- frame --------------------------------------------------------------- */
-START_TEST(test_frame_orthonormal)
-{
+START_TEST(test_frame_orthonormal) {
     double refs[4][3] = {{0, 0, 1}, {1, 0, 0}, {0.6, 0.0, 0.8}, {1e-9, 0, 0}};
     for (int di = 0; di < 3; di++)
         for (int ri = 0; ri < 4; ri++) {
@@ -134,10 +134,12 @@ START_TEST(test_frame_orthonormal)
             for (int i = 0; i < 3; i++)
                 for (int j = 0; j < 3; j++) {
                     double dot = 0.0;
-                    for (int k = 0; k < 3; k++) dot += t[3 * i + k] * t[3 * j + k];
+                    for (int k = 0; k < 3; k++)
+                        dot += t[3 * i + k] * t[3 * j + k];
                     ck_assert_double_eq_tol(dot, i == j ? 1.0 : 0.0, 1e-14);
                 }
-            for (int k = 0; k < 3; k++) ck_assert_double_eq_tol(t[k], (x2[k] - X1[k]) / len, 1e-14);
+            for (int k = 0; k < 3; k++)
+                ck_assert_double_eq_tol(t[k], (x2[k] - X1[k]) / len, 1e-14);
             /* right-handed: det = e1 . (e2 x e3) = 1 */
             double det = t[0] * (t[4] * t[8] - t[5] * t[7]) - t[1] * (t[3] * t[8] - t[5] * t[6]) +
                          t[2] * (t[3] * t[7] - t[4] * t[6]);
@@ -152,8 +154,7 @@ START_TEST(test_frame_orthonormal)
 END_TEST
 
 /* ---- stiffness ------------------------------------------------------------- */
-static void rigid_modes(const double x1[3], const double x2[3], const double c[3], double u[6][12])
-{
+static void rigid_modes(const double x1[3], const double x2[3], const double c[3], double u[6][12]) {
     /* 3 translations, then 3 small rotations theta = e_a about point c:
      * u = theta x (x - c), r = theta */
     memset(u, 0, 6 * 12 * sizeof(double));
@@ -175,8 +176,7 @@ static void rigid_modes(const double x1[3], const double x2[3], const double c[3
     }
 }
 
-START_TEST(test_stiffness_rigid_modes)
-{
+START_TEST(test_stiffness_rigid_modes) {
     rs_section s = steel();
     const double lengths[2] = {1.57e-3, 80e-3};
     const double centre[2][3] = {{0, 0, 0}, {-0.2, 0.5, 0.1}};
@@ -193,16 +193,15 @@ START_TEST(test_stiffness_rigid_modes)
                     matvec12(k, u[mode], y);
                     double scale = knorm * max_abs(u[mode], 12);
                     ck_assert_msg(max_abs(y, 12) <= 1e-13 * scale,
-                                  "L = %g, dir %d, centre %d, mode %d: |K u| = %g, scale %g",
-                                  lengths[li], di, ci, mode, max_abs(y, 12), scale);
+                                  "L = %g, dir %d, centre %d, mode %d: |K u| = %g, scale %g", lengths[li], di,
+                                  ci, mode, max_abs(y, 12), scale);
                 }
             }
         }
 }
 END_TEST
 
-START_TEST(test_stiffness_symmetric_psd)
-{
+START_TEST(test_stiffness_symmetric_psd) {
     rs_section s = steel();
     const double lengths[2] = {1.57e-3, 80e-3};
     for (int li = 0; li < 2; li++)
@@ -211,15 +210,16 @@ START_TEST(test_stiffness_symmetric_psd)
             element_end(DIRS[di], lengths[li], x2);
             rs_beam_stiffness(&s, X1, x2, NULL, k);
             for (int i = 0; i < 12; i++)
-                for (int j = 0; j < 12; j++) ck_assert_double_eq(k[12 * i + j], k[12 * j + i]);
+                for (int j = 0; j < 12; j++)
+                    ck_assert_double_eq(k[12 * i + j], k[12 * j + i]);
             jacobi_eigenvalues(k, 12, lambda);
             double lmax = lambda[11];
             for (int i = 0; i < 6; i++)
                 ck_assert_msg(fabs(lambda[i]) <= 1e-12 * lmax, "L = %g: eigenvalue %d = %g of %g",
                               lengths[li], i, lambda[i], lmax);
             for (int i = 6; i < 12; i++)
-                ck_assert_msg(lambda[i] > 1e-9 * lmax, "L = %g: eigenvalue %d = %g of %g",
-                              lengths[li], i, lambda[i], lmax);
+                ck_assert_msg(lambda[i] > 1e-9 * lmax, "L = %g: eigenvalue %d = %g of %g", lengths[li], i,
+                              lambda[i], lmax);
         }
 }
 END_TEST
@@ -227,8 +227,7 @@ END_TEST
 /* Clamp node 1, load node 2; any orientation.  Timoshenko cantilever:
  * v = P L^3/(3 E I) + P L/(kappa G A) is exact for one element (the shape
  * functions solve the static beam equations). */
-START_TEST(test_stiffness_cantilever)
-{
+START_TEST(test_stiffness_cantilever) {
     rs_section s = steel();
     const double lengths[3] = {1.57e-3, 10e-3, 80e-3};
     for (int li = 0; li < 3; li++)
@@ -239,38 +238,42 @@ START_TEST(test_stiffness_cantilever)
             rs_beam_frame(X1, x2, ref, t);
             const double p = 2.5;       /* force [N] */
             const double torque = 0.01; /* [N m] */
-            double want_bend = p * L * L * L / (3.0 * s.youngs * s.inertia) +
-                               p * L / (s.kappa * s.shear * s.area);
+            double want_bend =
+                p * L * L * L / (3.0 * s.youngs * s.inertia) + p * L / (s.kappa * s.shear * s.area);
             for (int dir = 0; dir < 3; dir++) { /* load along e1 (axial), e2, e3 */
                 double f[6] = {0}, u[6];
-                for (int c = 0; c < 3; c++) f[c] = p * t[3 * dir + c];
+                for (int c = 0; c < 3; c++)
+                    f[c] = p * t[3 * dir + c];
                 solve_node2(k, f, u);
                 double along = 0.0;
-                for (int c = 0; c < 3; c++) along += u[c] * t[3 * dir + c];
+                for (int c = 0; c < 3; c++)
+                    along += u[c] * t[3 * dir + c];
                 double want = dir == 0 ? p * L / (s.youngs * s.area) : want_bend;
                 ck_assert_rel(along, want, 1e-10);
                 /* the tip rotation of a shear-flexible cantilever: P L^2/(2 E I) */
                 if (dir > 0) {
                     double rot = 0.0; /* about e3 for load along e2, about -e2 for e3 */
                     int axis = dir == 1 ? 2 : 1;
-                    for (int c = 0; c < 3; c++) rot += u[3 + c] * t[3 * axis + c];
+                    for (int c = 0; c < 3; c++)
+                        rot += u[3 + c] * t[3 * axis + c];
                     if (dir == 2) rot = -rot;
                     ck_assert_rel(rot, p * L * L / (2.0 * s.youngs * s.inertia), 1e-10);
                 }
             }
             /* torsion: twist = T L / (G J) */
             double f[6] = {0}, u[6];
-            for (int c = 0; c < 3; c++) f[3 + c] = torque * t[c];
+            for (int c = 0; c < 3; c++)
+                f[3 + c] = torque * t[c];
             solve_node2(k, f, u);
             double twist = 0.0;
-            for (int c = 0; c < 3; c++) twist += u[3 + c] * t[c];
+            for (int c = 0; c < 3; c++)
+                twist += u[3 + c] * t[c];
             ck_assert_rel(twist, torque * L / (s.shear * s.polar), 1e-10);
         }
 }
 END_TEST
 
-START_TEST(test_stiffness_axial_torsion_entries)
-{
+START_TEST(test_stiffness_axial_torsion_entries) {
     rs_section s = steel();
     double L = 4e-3, k[144];
     rs_beam_stiffness_local(&s, L, k);
@@ -289,8 +292,7 @@ START_TEST(test_stiffness_axial_torsion_entries)
 END_TEST
 
 /* ---- mass ------------------------------------------------------------------ */
-START_TEST(test_mass_rigid_body)
-{
+START_TEST(test_mass_rigid_body) {
     rs_section s = steel();
     const double lengths[2] = {1.57e-3, 80e-3};
     for (int li = 0; li < 2; li++)
@@ -301,10 +303,12 @@ START_TEST(test_mass_rigid_body)
             double mass = s.density * s.area * L;
             double u[6][12];
             rigid_modes(X1, x2, X1, u);
-            for (int a = 0; a < 3; a++) ck_assert_rel(quad12(m, u[a]), mass, 1e-13);
+            for (int a = 0; a < 3; a++)
+                ck_assert_rel(quad12(m, u[a]), mass, 1e-13);
             /* symmetric, positive definite */
             for (int i = 0; i < 12; i++)
-                for (int j = 0; j < 12; j++) ck_assert_double_eq(m[12 * i + j], m[12 * j + i]);
+                for (int j = 0; j < 12; j++)
+                    ck_assert_double_eq(m[12 * i + j], m[12 * j + i]);
             jacobi_eigenvalues(m, 12, lambda);
             ck_assert_double_gt(lambda[0], 0.0);
             /* local: rotation about e3 through node 1 (v = x theta, r_z = theta):
@@ -325,8 +329,7 @@ START_TEST(test_mass_rigid_body)
 }
 END_TEST
 
-START_TEST(test_spin_softening)
-{
+START_TEST(test_spin_softening) {
     rs_section s = steel();
     double L = 2e-3, g[144];
     rs_beam_spin_softening(&s, L, g);
@@ -355,8 +358,7 @@ START_TEST(test_spin_softening)
 }
 END_TEST
 
-static Suite *elem_suite(void)
-{
+static Suite *elem_suite(void) {
     Suite *s = suite_create("elem");
     TCase *tc = tcase_create("frame");
     tcase_add_test(tc, test_frame_orthonormal);

@@ -7,8 +7,7 @@
 
 #define PI 3.14159265358979323846
 
-void rs_section_circle(double wire_d, double youngs, double poisson, double density, rs_section *sec)
-{
+void rs_section_circle(double wire_d, double youngs, double poisson, double density, rs_section *sec) {
     double d2 = wire_d * wire_d;
     sec->youngs = youngs;
     sec->shear = youngs / (2.0 * (1.0 + poisson));
@@ -19,26 +18,24 @@ void rs_section_circle(double wire_d, double youngs, double poisson, double dens
     sec->kappa = 6.0 * (1.0 + poisson) / (7.0 + 6.0 * poisson); /* (H6), Cowper */
 }
 
-double rs_beam_phi(const rs_section *sec, double length)
-{
+double rs_beam_phi(const rs_section *sec, double length) {
     return 12.0 * sec->youngs * sec->inertia / (sec->kappa * sec->shear * sec->area * length * length);
 }
 
 static double norm3(const double v[3]) { return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
-static void cross3(const double a[3], const double b[3], double c[3])
-{
+static void cross3(const double a[3], const double b[3], double c[3]) {
     c[0] = a[1] * b[2] - a[2] * b[1];
     c[1] = a[2] * b[0] - a[0] * b[2];
     c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-double rs_beam_frame(const double x1[3], const double x2[3], const double ref[3], double t[9])
-{
+double rs_beam_frame(const double x1[3], const double x2[3], const double ref[3], double t[9]) {
     double e1[3] = {x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]};
     double len = norm3(e1);
     if (!(len > 0.0) || !isfinite(len)) return 0.0;
-    for (int i = 0; i < 3; i++) e1[i] /= len;
+    for (int i = 0; i < 3; i++)
+        e1[i] /= len;
     double r[3] = {0, 0, 0}, c[3];
     int use_ref = 0;
     if (ref) {
@@ -46,7 +43,8 @@ double rs_beam_frame(const double x1[3], const double x2[3], const double ref[3]
         cross3(e1, ref, c);
         use_ref = nr > 0.0 && isfinite(nr) && norm3(c) >= 1e-6 * nr;
         if (use_ref)
-            for (int i = 0; i < 3; i++) r[i] = ref[i];
+            for (int i = 0; i < 3; i++)
+                r[i] = ref[i];
     }
     if (!use_ref) { /* the global axis least aligned with e1: |e1 x r| >= sqrt(2/3) */
         int k = 0;
@@ -58,7 +56,8 @@ double rs_beam_frame(const double x1[3], const double x2[3], const double ref[3]
     double dot = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
     double e2[3] = {r[0] - dot * e1[0], r[1] - dot * e1[1], r[2] - dot * e1[2]};
     double n2 = norm3(e2);
-    for (int i = 0; i < 3; i++) e2[i] /= n2;
+    for (int i = 0; i < 3; i++)
+        e2[i] /= n2;
     double e3[3];
     cross3(e1, e2, e3);
     for (int i = 0; i < 3; i++) {
@@ -70,10 +69,10 @@ double rs_beam_frame(const double x1[3], const double x2[3], const double ref[3]
 }
 
 /* Put a symmetric 4 x 4 bending block a (dofs p[0..3]) into the 12 x 12 k. */
-static void put4(double k[144], const int p[4], double a[4][4])
-{
+static void put4(double k[144], const int p[4], double a[4][4]) {
     for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++) k[12 * p[i] + p[j]] += a[i <= j ? i : j][i <= j ? j : i];
+        for (int j = 0; j < 4; j++)
+            k[12 * p[i] + p[j]] += a[i <= j ? i : j][i <= j ? j : i];
 }
 
 /* Local dofs of the two bending planes: x-y uses (v1, r_z1, v2, r_z2),
@@ -82,8 +81,7 @@ static void put4(double k[144], const int p[4], double a[4][4])
 static const int plane_xy[4] = {1, 5, 7, 11};
 static const int plane_xz[4] = {2, 4, 8, 10};
 
-void rs_beam_stiffness_local(const rs_section *sec, double length, double k[144])
-{
+void rs_beam_stiffness_local(const rs_section *sec, double length, double k[144]) {
     double L = length, phi = rs_beam_phi(sec, L);
     memset(k, 0, 144 * sizeof *k);
     double ea = sec->youngs * sec->area / L, gj = sec->shear * sec->polar / L;
@@ -110,8 +108,7 @@ void rs_beam_stiffness_local(const rs_section *sec, double length, double k[144]
     }
 }
 
-void rs_beam_mass_local(const rs_section *sec, double length, double m[144])
-{
+void rs_beam_mass_local(const rs_section *sec, double length, double m[144]) {
     double L = length, phi = rs_beam_phi(sec, L), p2 = phi * phi;
     memset(m, 0, 144 * sizeof *m);
     double rho = sec->density;
@@ -151,8 +148,7 @@ void rs_beam_mass_local(const rs_section *sec, double length, double m[144])
     }
 }
 
-void rs_beam_to_global(const double t[9], const double local[144], double global[144])
-{
+void rs_beam_to_global(const double t[9], const double local[144], double global[144]) {
     /* global = T^T local T, T = diag(t, t, t, t); done per 3 x 3 block:
      * G_ab = t^T L_ab t */
     for (int a = 0; a < 4; a++)
@@ -161,13 +157,15 @@ void rs_beam_to_global(const double t[9], const double local[144], double global
             for (int i = 0; i < 3; i++) /* w = L_ab t */
                 for (int j = 0; j < 3; j++) {
                     double s = 0.0;
-                    for (int k = 0; k < 3; k++) s += local[12 * (3 * a + i) + 3 * b + k] * t[3 * k + j];
+                    for (int k = 0; k < 3; k++)
+                        s += local[12 * (3 * a + i) + 3 * b + k] * t[3 * k + j];
                     w[i][j] = s;
                 }
             for (int i = 0; i < 3; i++)
                 for (int j = 0; j < 3; j++) {
                     double s = 0.0;
-                    for (int k = 0; k < 3; k++) s += t[3 * k + i] * w[k][j];
+                    for (int k = 0; k < 3; k++)
+                        s += t[3 * k + i] * w[k][j];
                     global[12 * (3 * a + i) + 3 * b + j] = s;
                 }
         }
@@ -179,9 +177,8 @@ void rs_beam_to_global(const double t[9], const double local[144], double global
         }
 }
 
-double rs_beam_stiffness(const rs_section *sec, const double x1[3], const double x2[3],
-                         const double ref[3], double k[144])
-{
+double rs_beam_stiffness(const rs_section *sec, const double x1[3], const double x2[3], const double ref[3],
+                         double k[144]) {
     double t[9], local[144];
     double len = rs_beam_frame(x1, x2, ref, t);
     if (len == 0.0) return 0.0;
@@ -191,8 +188,7 @@ double rs_beam_stiffness(const rs_section *sec, const double x1[3], const double
 }
 
 double rs_beam_mass(const rs_section *sec, const double x1[3], const double x2[3], const double ref[3],
-                    double m[144])
-{
+                    double m[144]) {
     double t[9], local[144];
     double len = rs_beam_frame(x1, x2, ref, t);
     if (len == 0.0) return 0.0;
@@ -201,8 +197,7 @@ double rs_beam_mass(const rs_section *sec, const double x1[3], const double x2[3
     return len;
 }
 
-void rs_beam_spin_softening(const rs_section *sec, double length, double g[144])
-{
+void rs_beam_spin_softening(const rs_section *sec, double length, double g[144]) {
     double c = sec->density * sec->area * length / 6.0; /* (H10) */
     memset(g, 0, 144 * sizeof *g);
     for (int comp = 1; comp <= 2; comp++) { /* u_y, u_z */

@@ -54,8 +54,8 @@ void rs_beam_to_global(const double t[9], const double local[144], double global
 /* Global stiffness and mass of the element x1 -> x2 (frame as
  * rs_beam_frame).  Return the length L [m], or 0 (output untouched) for a
  * degenerate element. */
-double rs_beam_stiffness(const rs_section *sec, const double x1[3], const double x2[3],
-                         const double ref[3], double k[144]);
+double rs_beam_stiffness(const rs_section *sec, const double x1[3], const double x2[3], const double ref[3],
+                         double k[144]);
 double rs_beam_mass(const rs_section *sec, const double x1[3], const double x2[3], const double ref[3],
                     double m[144]);
 

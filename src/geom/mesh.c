@@ -9,8 +9,7 @@
  * links nothing from formula (see docs/helix.md, "Build notes"). */
 #include "../formula/rs_formula.h"
 
-const char *rs_mesh_group_name(int group)
-{
+const char *rs_mesh_group_name(int group) {
     switch (group) {
     case RS_MESH_ADJUSTING_END: return RS_MESH_NAME_ADJUSTING;
     case RS_MESH_STRIKING_END: return RS_MESH_NAME_STRIKING;
@@ -19,8 +18,7 @@ const char *rs_mesh_group_name(int group)
     return "?";
 }
 
-rs_mesh *rs_mesh_alloc(int n_node, int n_elem)
-{
+rs_mesh *rs_mesh_alloc(int n_node, int n_elem) {
     if (n_node < 0 || n_elem < 0) return NULL;
     rs_mesh *m = calloc(1, sizeof *m);
     if (!m) return NULL;
@@ -37,8 +35,7 @@ rs_mesh *rs_mesh_alloc(int n_node, int n_elem)
     return m;
 }
 
-void rs_mesh_free(rs_mesh *m)
-{
+void rs_mesh_free(rs_mesh *m) {
     if (!m) return;
     free(m->xyz);
     free(m->elem);
@@ -47,11 +44,11 @@ void rs_mesh_free(rs_mesh *m)
     free(m);
 }
 
-int rs_mesh_mark_ends(rs_mesh *m, rs_diag *d)
-{
+int rs_mesh_mark_ends(rs_mesh *m, rs_diag *d) {
     const char *file = m->source[0] ? m->source : NULL;
     int count[3] = {0, 0, 0};
-    for (int i = 0; i < m->n_node; i++) m->node_end[i] = RS_MESH_WIRE;
+    for (int i = 0; i < m->n_node; i++)
+        m->node_end[i] = RS_MESH_WIRE;
     for (int e = 0; e < m->n_elem; e++) {
         int g = m->elem_group[e];
         if (g < RS_MESH_WIRE || g > RS_MESH_STRIKING_END) {
@@ -87,8 +84,7 @@ int rs_mesh_mark_ends(rs_mesh *m, rs_diag *d)
     return bad ? RS_ERR_INPUT : RS_OK;
 }
 
-double rs_mesh_wire_length(const rs_mesh *m)
-{
+double rs_mesh_wire_length(const rs_mesh *m) {
     double len = 0.0;
     for (int e = 0; e < m->n_elem; e++) {
         const double *a = m->xyz + 3 * m->elem[2 * e], *b = m->xyz + 3 * m->elem[2 * e + 1];
@@ -98,9 +94,9 @@ double rs_mesh_wire_length(const rs_mesh *m)
     return len;
 }
 
-void rs_mesh_bounds(const rs_mesh *m, double lo[3], double hi[3])
-{
-    for (int c = 0; c < 3; c++) lo[c] = hi[c] = m->n_node > 0 ? m->xyz[c] : 0.0;
+void rs_mesh_bounds(const rs_mesh *m, double lo[3], double hi[3]) {
+    for (int c = 0; c < 3; c++)
+        lo[c] = hi[c] = m->n_node > 0 ? m->xyz[c] : 0.0;
     for (int i = 1; i < m->n_node; i++)
         for (int c = 0; c < 3; c++) {
             double v = m->xyz[3 * i + c];
@@ -115,8 +111,7 @@ void rs_mesh_bounds(const rs_mesh *m, double lo[3], double hi[3])
  *   striking dead coil   t in [t2, t3],  z = d/2 + n_d d + n_a p + d (t - t2) / (2 pi)
  * with t1 = 2 pi n_d, t2 = t1 + 2 pi n_a, t3 = t2 + t1 and
  * p = (L_0 - d - 2 n_d d) / n_a (eq. H1), so z(t3) = L_0 - d/2. */
-rs_mesh *rs_mesh_helix(const rs_spring *s, int per_coil, rs_diag *d)
-{
+rs_mesh *rs_mesh_helix(const rs_spring *s, int per_coil, rs_diag *d) {
     const char *name = s->name[0] ? s->name : "spring";
     if (per_coil < RS_MESH_PER_COIL_MIN) {
         rs_diag_error(d, NULL, 0, "fe.per_coil", "must be at least %d elements per coil (got %d)",
@@ -184,7 +179,7 @@ rs_mesh *rs_mesh_helix(const rs_spring *s, int per_coil, rs_diag *d)
     for (int e = 0; e < n_elem; e++) {
         m->elem[2 * e] = e;
         m->elem[2 * e + 1] = e + 1;
-        m->elem_group[e] = e < ne_dead                ? RS_MESH_ADJUSTING_END
+        m->elem_group[e] = e < ne_dead            ? RS_MESH_ADJUSTING_END
                            : e < ne_dead + ne_act ? RS_MESH_WIRE
                                                   : RS_MESH_STRIKING_END;
     }

@@ -11,16 +11,14 @@
 
 /* Physical tags written: adjusting_end = 1, striking_end = 2, wire = 3, and
  * one curve per group with the same tag. */
-static int group_tag(int group)
-{
+static int group_tag(int group) {
     return group == RS_MESH_ADJUSTING_END ? 1 : group == RS_MESH_STRIKING_END ? 2 : 3;
 }
 
 /* ======================================================================
  * writer
  * ====================================================================== */
-int rs_mesh_write(const rs_mesh *m, const char *path, rs_diag *d)
-{
+int rs_mesh_write(const rs_mesh *m, const char *path, rs_diag *d) {
     int status = RS_OK;
     int *owner = malloc(((size_t)m->n_node + 1) * sizeof *owner); /* curve tag of each node */
     if (!owner) {
@@ -29,7 +27,8 @@ int rs_mesh_write(const rs_mesh *m, const char *path, rs_diag *d)
     }
     int n_elem_of[4] = {0, 0, 0, 0}, n_node_of[4] = {0, 0, 0, 0};
     double lo[4][3], hi[4][3];
-    for (int i = 0; i < m->n_node; i++) owner[i] = 0;
+    for (int i = 0; i < m->n_node; i++)
+        owner[i] = 0;
     for (int e = 0; e < m->n_elem; e++) {
         int c = group_tag(m->elem_group[e]);
         n_elem_of[c]++;
@@ -82,7 +81,8 @@ int rs_mesh_write(const rs_mesh *m, const char *path, rs_diag *d)
     static const int group_of_tag[4] = {-1, RS_MESH_ADJUSTING_END, RS_MESH_STRIKING_END, RS_MESH_WIRE};
     fprintf(f, "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
     fprintf(f, "$PhysicalNames\n3\n");
-    for (int c = 1; c <= 3; c++) fprintf(f, "1 %d \"%s\"\n", c, rs_mesh_group_name(group_of_tag[c]));
+    for (int c = 1; c <= 3; c++)
+        fprintf(f, "1 %d \"%s\"\n", c, rs_mesh_group_name(group_of_tag[c]));
     fprintf(f, "$EndPhysicalNames\n");
     fprintf(f, "$Entities\n0 %d 0 0\n", n_curve);
     for (int c = 1; c <= 3; c++) {
@@ -103,7 +103,8 @@ int rs_mesh_write(const rs_mesh *m, const char *path, rs_diag *d)
     }
     fprintf(f, "$EndNodes\n");
     int n_block = 0;
-    for (int c = 1; c <= 3; c++) n_block += n_elem_of[c] > 0;
+    for (int c = 1; c <= 3; c++)
+        n_block += n_elem_of[c] > 0;
     fprintf(f, "$Elements\n%d %d %d %d\n", n_block, m->n_elem, m->n_elem ? 1 : 0, m->n_elem);
     for (int c = 1; c <= 3; c++) {
         if (!n_elem_of[c]) continue;
@@ -126,7 +127,7 @@ typedef struct lexer {
     FILE *f;
     const char *path;
     rs_diag *d;
-    char *line;          /* current line, without the newline */
+    char *line; /* current line, without the newline */
     size_t cap;
     int lineno;          /* 1-based number of the current line */
     const char *section; /* for messages: "$Nodes" etc. */
@@ -136,8 +137,7 @@ typedef struct lexer {
 } lexer;
 
 static void lex_error(lexer *lx, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static void lex_error(lexer *lx, int line, const char *fmt, ...)
-{
+static void lex_error(lexer *lx, int line, const char *fmt, ...) {
     char buf[RS_DIAG_LEN];
     va_list ap;
     va_start(ap, fmt);
@@ -149,8 +149,7 @@ static void lex_error(lexer *lx, int line, const char *fmt, ...)
 
 /* Next non-blank line into lx->line, split into tokens.  0 at end of file
  * (or on a read error or out of memory, reported), 1 otherwise. */
-static int lex_next(lexer *lx)
-{
+static int lex_next(lexer *lx) {
     for (;;) {
         errno = 0;
         ssize_t n = getline(&lx->line, &lx->cap, lx->f);
@@ -159,11 +158,13 @@ static int lex_next(lexer *lx)
             return 0;
         }
         lx->lineno++;
-        while (n > 0 && (lx->line[n - 1] == '\n' || lx->line[n - 1] == '\r')) lx->line[--n] = '\0';
+        while (n > 0 && (lx->line[n - 1] == '\n' || lx->line[n - 1] == '\r'))
+            lx->line[--n] = '\0';
         lx->n_tok = 0;
         char *p = lx->line;
         for (;;) {
-            while (*p == ' ' || *p == '\t') p++;
+            while (*p == ' ' || *p == '\t')
+                p++;
             if (!*p) break;
             if (lx->n_tok == lx->cap_tok) {
                 int cap = lx->cap_tok ? 2 * lx->cap_tok : 16;
@@ -176,7 +177,8 @@ static int lex_next(lexer *lx)
                 lx->cap_tok = cap;
             }
             lx->tok[lx->n_tok++] = p;
-            while (*p && *p != ' ' && *p != '\t') p++;
+            while (*p && *p != ' ' && *p != '\t')
+                p++;
             if (*p) *p++ = '\0';
         }
         if (lx->n_tok > 0) return 1;
@@ -184,15 +186,13 @@ static int lex_next(lexer *lx)
 }
 
 /* Next line, or an "unexpected end of file" message naming what was due. */
-static int lex_expect(lexer *lx, const char *what)
-{
+static int lex_expect(lexer *lx, const char *what) {
     if (lex_next(lx)) return 1;
     if (!lx->n_err) lex_error(lx, lx->lineno, "unexpected end of file: expected %s", what);
     return 0;
 }
 
-static int parse_ll(const char *s, long long *v)
-{
+static int parse_ll(const char *s, long long *v) {
     char *end;
     errno = 0;
     long long x = strtoll(s, &end, 10);
@@ -201,8 +201,7 @@ static int parse_ll(const char *s, long long *v)
     return 1;
 }
 
-static int parse_double(const char *s, double *v)
-{
+static int parse_double(const char *s, double *v) {
     char *end;
     errno = 0;
     double x = strtod(s, &end);
@@ -213,8 +212,7 @@ static int parse_double(const char *s, double *v)
 
 /* Parse the first n tokens as integers; an error message when there are not
  * exactly n (or at least n when at_least) or one is not an integer. */
-static int lex_ints(lexer *lx, int n, int at_least, long long *v, const char *what)
-{
+static int lex_ints(lexer *lx, int n, int at_least, long long *v, const char *what) {
     if (lx->n_tok < n || (!at_least && lx->n_tok != n)) {
         lex_error(lx, lx->lineno, "expected %d integers (%s), got %d fields", n, what, lx->n_tok);
         return 0;
@@ -230,12 +228,11 @@ static int lex_ints(lexer *lx, int n, int at_least, long long *v, const char *wh
 static int is_keyword(const lexer *lx, const char *kw) { return lx->n_tok == 1 && !strcmp(lx->tok[0], kw); }
 
 /* Expect the $End... line that closes the current section. */
-static int lex_end(lexer *lx, const char *end_kw)
-{
+static int lex_end(lexer *lx, const char *end_kw) {
     if (!lex_expect(lx, end_kw)) return 0;
     if (!is_keyword(lx, end_kw)) {
-        lex_error(lx, lx->lineno, "expected %s, got \"%s\" (more records than the header says?)",
-                  end_kw, lx->tok[0]);
+        lex_error(lx, lx->lineno, "expected %s, got \"%s\" (more records than the header says?)", end_kw,
+                  lx->tok[0]);
         return 0;
     }
     return 1;
@@ -250,24 +247,24 @@ typedef struct phys_name {
 
 typedef struct curve_ent {
     long long tag;
-    int line;       /* where $Entities declares it */
-    int group;      /* rs_mesh_group from its physical tags (-1 = both ends) */
+    int line;  /* where $Entities declares it */
+    int group; /* rs_mesh_group from its physical tags (-1 = both ends) */
     int n_phys;
     long long *phys;
 } curve_ent;
 
 typedef struct node_rec {
     long long tag;
-    int line;   /* line of its tag */
-    int index;  /* index in the new mesh, -1 when unused */
+    int line;  /* line of its tag */
+    int index; /* index in the new mesh, -1 when unused */
     double x[3];
 } node_rec;
 
 typedef struct elem_rec {
     long long tag;
     long long node[2];
-    int line;       /* line of the element */
-    int curve;      /* index into the curve list, -1 if not declared */
+    int line;  /* line of the element */
+    int curve; /* index into the curve list, -1 if not declared */
     long long entity;
 } elem_rec;
 
@@ -285,8 +282,7 @@ typedef struct msh_data {
     int line_names, line_entities, line_nodes, line_elements; /* section lines, 0 = absent */
 } msh_data;
 
-static int grow(void **p, size_t *cap, size_t n, size_t size)
-{
+static int grow(void **p, size_t *cap, size_t n, size_t size) {
     if (n < *cap) return 1;
     size_t c = *cap ? 2 * *cap : 64;
     void *q = realloc(*p, c * size);
@@ -296,17 +292,16 @@ static int grow(void **p, size_t *cap, size_t n, size_t size)
     return 1;
 }
 
-static void msh_data_free(msh_data *md)
-{
+static void msh_data_free(msh_data *md) {
     free(md->names);
-    for (int i = 0; i < md->n_curves; i++) free(md->curves[i].phys);
+    for (int i = 0; i < md->n_curves; i++)
+        free(md->curves[i].phys);
     free(md->curves);
     free(md->nodes);
     free(md->elems);
 }
 
-static int read_format(lexer *lx)
-{
+static int read_format(lexer *lx) {
     lx->section = "$MeshFormat";
     if (!lex_expect(lx, "version line \"4.1 0 8\"")) return 0;
     if (lx->n_tok != 3) {
@@ -323,8 +318,8 @@ static int read_format(lexer *lx)
     }
     long long ft, ds;
     if (!parse_ll(lx->tok[1], &ft) || !parse_ll(lx->tok[2], &ds)) {
-        lex_error(lx, lx->lineno, "expected integers for file-type and data-size, got \"%s %s\"",
-                  lx->tok[1], lx->tok[2]);
+        lex_error(lx, lx->lineno, "expected integers for file-type and data-size, got \"%s %s\"", lx->tok[1],
+                  lx->tok[2]);
         return 0;
     }
     if (ft != 0) {
@@ -334,12 +329,10 @@ static int read_format(lexer *lx)
     return lex_end(lx, "$EndMeshFormat");
 }
 
-static int read_names(lexer *lx, msh_data *md)
-{
+static int read_names(lexer *lx, msh_data *md) {
     lx->section = "$PhysicalNames";
     long long n;
-    if (!lex_expect(lx, "number of physical names") || !lex_ints(lx, 1, 0, &n, "numPhysicalNames"))
-        return 0;
+    if (!lex_expect(lx, "number of physical names") || !lex_ints(lx, 1, 0, &n, "numPhysicalNames")) return 0;
     if (n < 0) {
         lex_error(lx, lx->lineno, "negative count %lld", n);
         return 0;
@@ -376,8 +369,7 @@ static int read_names(lexer *lx, msh_data *md)
     return lex_end(lx, "$EndPhysicalNames");
 }
 
-static int read_entities(lexer *lx, msh_data *md)
-{
+static int read_entities(lexer *lx, msh_data *md) {
     lx->section = "$Entities";
     long long cnt[4];
     if (!lex_expect(lx, "numPoints numCurves numSurfaces numVolumes") ||
@@ -389,7 +381,7 @@ static int read_entities(lexer *lx, msh_data *md)
             return 0;
         }
         static const char *const what[4] = {"point entity", "curve entity", "surface entity",
-                                             "volume entity"};
+                                            "volume entity"};
         for (long long i = 0; i < cnt[dim]; i++) {
             if (!lex_expect(lx, what[dim])) return 0;
             /* point:  tag x y z nPhys phys...
@@ -397,22 +389,22 @@ static int read_entities(lexer *lx, msh_data *md)
             int n_real = dim == 0 ? 3 : 6;
             long long tag, n_phys, n_bound = 0;
             if (lx->n_tok < 2 + n_real || !parse_ll(lx->tok[0], &tag)) {
-                lex_error(lx, lx->lineno, "%s: expected tag, %d coordinates and physical tags",
-                          what[dim], n_real);
+                lex_error(lx, lx->lineno, "%s: expected tag, %d coordinates and physical tags", what[dim],
+                          n_real);
                 return 0;
             }
             for (int k = 1; k <= n_real; k++) {
                 double x;
                 if (!parse_double(lx->tok[k], &x)) {
-                    lex_error(lx, lx->lineno, "%s %lld: expected a coordinate, got \"%s\"", what[dim],
-                              tag, lx->tok[k]);
+                    lex_error(lx, lx->lineno, "%s %lld: expected a coordinate, got \"%s\"", what[dim], tag,
+                              lx->tok[k]);
                     return 0;
                 }
             }
             int at = 1 + n_real;
             if (!parse_ll(lx->tok[at], &n_phys) || n_phys < 0 || at + 1 + n_phys > lx->n_tok) {
-                lex_error(lx, lx->lineno, "%s %lld: bad number of physical tags \"%s\"", what[dim],
-                          tag, lx->tok[at]);
+                lex_error(lx, lx->lineno, "%s %lld: bad number of physical tags \"%s\"", what[dim], tag,
+                          lx->tok[at]);
                 return 0;
             }
             long long *phys = NULL;
@@ -423,8 +415,8 @@ static int read_entities(lexer *lx, msh_data *md)
             for (long long k = 0; k < n_phys; k++) {
                 long long p;
                 if (!parse_ll(lx->tok[at + 1 + k], &p)) {
-                    lex_error(lx, lx->lineno, "%s %lld: expected a physical tag, got \"%s\"",
-                              what[dim], tag, lx->tok[at + 1 + k]);
+                    lex_error(lx, lx->lineno, "%s %lld: expected a physical tag, got \"%s\"", what[dim], tag,
+                              lx->tok[at + 1 + k]);
                     free(phys);
                     return 0;
                 }
@@ -434,8 +426,7 @@ static int read_entities(lexer *lx, msh_data *md)
             if (dim > 0) {
                 if (at >= lx->n_tok || !parse_ll(lx->tok[at], &n_bound) || n_bound < 0 ||
                     at + 1 + n_bound != lx->n_tok) {
-                    lex_error(lx, lx->lineno, "%s %lld: bad list of bounding entities", what[dim],
-                              tag);
+                    lex_error(lx, lx->lineno, "%s %lld: bad list of bounding entities", what[dim], tag);
                     free(phys);
                     return 0;
                 }
@@ -444,8 +435,7 @@ static int read_entities(lexer *lx, msh_data *md)
                 return 0;
             }
             if (dim != 1) continue;
-            if (!grow((void **)&md->curves, &md->cap_curves, (size_t)md->n_curves,
-                      sizeof *md->curves)) {
+            if (!grow((void **)&md->curves, &md->cap_curves, (size_t)md->n_curves, sizeof *md->curves)) {
                 free(phys);
                 lex_error(lx, lx->lineno, "out of memory");
                 return 0;
@@ -461,8 +451,7 @@ static int read_entities(lexer *lx, msh_data *md)
     return lex_end(lx, "$EndEntities");
 }
 
-static int read_nodes(lexer *lx, msh_data *md)
-{
+static int read_nodes(lexer *lx, msh_data *md) {
     lx->section = "$Nodes";
     long long h[4];
     if (!lex_expect(lx, "numEntityBlocks numNodes minNodeTag maxNodeTag") ||
@@ -478,14 +467,16 @@ static int read_nodes(lexer *lx, msh_data *md)
         long long bh[4];
         if (!lex_expect(lx, "entityDim entityTag parametric numNodesInBlock")) return 0;
         if (lx->tok[0][0] == '$') {
-            lex_error(lx, lx->lineno, "expected block %lld of %lld, got \"%s\": the header says more "
-                      "entity blocks", b + 1, h[0], lx->tok[0]);
+            lex_error(lx, lx->lineno,
+                      "expected block %lld of %lld, got \"%s\": the header says more "
+                      "entity blocks",
+                      b + 1, h[0], lx->tok[0]);
             return 0;
         }
         if (!lex_ints(lx, 4, 0, bh, "entityDim entityTag parametric numNodesInBlock")) return 0;
         if (bh[0] < 0 || bh[0] > 3 || bh[2] < 0 || bh[2] > 1 || bh[3] < 0) {
-            lex_error(lx, lx->lineno, "bad block header (dimension %lld, parametric %lld, count %lld)",
-                      bh[0], bh[2], bh[3]);
+            lex_error(lx, lx->lineno, "bad block header (dimension %lld, parametric %lld, count %lld)", bh[0],
+                      bh[2], bh[3]);
             return 0;
         }
         int n_coord = 3 + (bh[2] ? (int)bh[0] : 0);
@@ -494,8 +485,8 @@ static int read_nodes(lexer *lx, msh_data *md)
             if (!lex_expect(lx, "a node tag")) return 0;
             long long tag;
             if (lx->n_tok != 1 || !parse_ll(lx->tok[0], &tag) || tag < 1) {
-                lex_error(lx, lx->lineno, "expected node tag %lld of %lld in this block, got \"%s\"%s",
-                          i + 1, bh[3], lx->tok[0], lx->n_tok > 1 ? " ..." : "");
+                lex_error(lx, lx->lineno, "expected node tag %lld of %lld in this block, got \"%s\"%s", i + 1,
+                          bh[3], lx->tok[0], lx->n_tok > 1 ? " ..." : "");
                 return 0;
             }
             if (!grow((void **)&md->nodes, &md->cap_nodes, md->n_nodes, sizeof *md->nodes)) {
@@ -534,15 +525,13 @@ static int read_nodes(lexer *lx, msh_data *md)
     return lex_end(lx, "$EndNodes");
 }
 
-static int find_curve(const msh_data *md, long long tag)
-{
+static int find_curve(const msh_data *md, long long tag) {
     for (int i = 0; i < md->n_curves; i++)
         if (md->curves[i].tag == tag) return i;
     return -1;
 }
 
-static const char *type_name(long long type)
-{
+static const char *type_name(long long type) {
     switch (type) {
     case 2: return "3-node triangle";
     case 3: return "4-node quadrangle";
@@ -553,8 +542,7 @@ static const char *type_name(long long type)
     }
 }
 
-static int read_elements(lexer *lx, msh_data *md)
-{
+static int read_elements(lexer *lx, msh_data *md) {
     lx->section = "$Elements";
     long long h[4];
     if (!lex_expect(lx, "numEntityBlocks numElements minElementTag maxElementTag") ||
@@ -570,8 +558,10 @@ static int read_elements(lexer *lx, msh_data *md)
         long long bh[4];
         if (!lex_expect(lx, "entityDim entityTag elementType numElementsInBlock")) return 0;
         if (lx->tok[0][0] == '$') {
-            lex_error(lx, lx->lineno, "expected block %lld of %lld, got \"%s\": the header says more "
-                      "entity blocks", b + 1, h[0], lx->tok[0]);
+            lex_error(lx, lx->lineno,
+                      "expected block %lld of %lld, got \"%s\": the header says more "
+                      "entity blocks",
+                      b + 1, h[0], lx->tok[0]);
             return 0;
         }
         if (!lex_ints(lx, 4, 0, bh, "entityDim entityTag elementType numElementsInBlock")) return 0;
@@ -588,8 +578,8 @@ static int read_elements(lexer *lx, msh_data *md)
             return 0;
         }
         if (bh[3] < 0 || (n_vert == 2 && bh[0] != 1) || (n_vert == 1 && bh[0] != 0)) {
-            lex_error(lx, lx->lineno, "bad block header (dimension %lld for type %lld, count %lld)",
-                      bh[0], bh[2], bh[3]);
+            lex_error(lx, lx->lineno, "bad block header (dimension %lld for type %lld, count %lld)", bh[0],
+                      bh[2], bh[3]);
             return 0;
         }
         int curve = -1;
@@ -604,12 +594,11 @@ static int read_elements(lexer *lx, msh_data *md)
             if (!lex_expect(lx, "an element")) return 0;
             long long v[3];
             if (lx->tok[0][0] == '$') {
-                lex_error(lx, lx->lineno, "expected element %lld of %lld in this block, got \"%s\"",
-                          i + 1, bh[3], lx->tok[0]);
+                lex_error(lx, lx->lineno, "expected element %lld of %lld in this block, got \"%s\"", i + 1,
+                          bh[3], lx->tok[0]);
                 return 0;
             }
-            if (!lex_ints(lx, 1 + n_vert, 0, v, n_vert == 2 ? "tag node node" : "tag node"))
-                return 0;
+            if (!lex_ints(lx, 1 + n_vert, 0, v, n_vert == 2 ? "tag node node" : "tag node")) return 0;
             total++;
             if (n_vert != 2) continue; /* point elements carry nothing for a beam model */
             if (!grow((void **)&md->elems, &md->cap_elems, md->n_elems, sizeof *md->elems)) {
@@ -633,8 +622,7 @@ static int read_elements(lexer *lx, msh_data *md)
 }
 
 /* Skip an unknown section up to its $End line. */
-static int skip_section(lexer *lx, const char *name)
-{
+static int skip_section(lexer *lx, const char *name) {
     char end_kw[300];
     snprintf(end_kw, sizeof end_kw, "$End%s", name + 1);
     lx->section = name;
@@ -644,20 +632,17 @@ static int skip_section(lexer *lx, const char *name)
     }
 }
 
-static int cmp_node(const void *a, const void *b)
-{
+static int cmp_node(const void *a, const void *b) {
     long long x = ((const node_rec *)a)->tag, y = ((const node_rec *)b)->tag;
     return (x > y) - (x < y);
 }
 
-static int cmp_elem(const void *a, const void *b)
-{
+static int cmp_elem(const void *a, const void *b) {
     long long x = ((const elem_rec *)a)->tag, y = ((const elem_rec *)b)->tag;
     return (x > y) - (x < y);
 }
 
-static node_rec *find_node(const msh_data *md, long long tag)
-{
+static node_rec *find_node(const msh_data *md, long long tag) {
     size_t lo = 0, hi = md->n_nodes;
     while (lo < hi) {
         size_t mid = lo + (hi - lo) / 2;
@@ -670,8 +655,7 @@ static node_rec *find_node(const msh_data *md, long long tag)
 }
 
 /* Groups of the curves from their physical tags and names. */
-static void resolve_groups(lexer *lx, msh_data *md)
-{
+static void resolve_groups(lexer *lx, msh_data *md) {
     lx->section = "$Entities";
     for (int i = 0; i < md->n_curves; i++) {
         curve_ent *c = &md->curves[i];
@@ -685,8 +669,8 @@ static void resolve_groups(lexer *lx, msh_data *md)
             }
         }
         if (adj && str) {
-            lex_error(lx, c->line, "curve %lld is in both \"%s\" and \"%s\"", c->tag,
-                      RS_MESH_NAME_ADJUSTING, RS_MESH_NAME_STRIKING);
+            lex_error(lx, c->line, "curve %lld is in both \"%s\" and \"%s\"", c->tag, RS_MESH_NAME_ADJUSTING,
+                      RS_MESH_NAME_STRIKING);
             c->group = -1;
         } else
             c->group = adj ? RS_MESH_ADJUSTING_END : str ? RS_MESH_STRIKING_END : RS_MESH_WIRE;
@@ -695,8 +679,7 @@ static void resolve_groups(lexer *lx, msh_data *md)
 
 /* Build the mesh from the parsed records; messages for semantic errors
  * (every one found, up to the diagnostic limit). */
-static rs_mesh *resolve(lexer *lx, msh_data *md)
-{
+static rs_mesh *resolve(lexer *lx, msh_data *md) {
     if (!md->line_nodes || !md->line_elements) {
         lx->section = NULL;
         lex_error(lx, lx->lineno, "no %s section: not a mesh", !md->line_nodes ? "$Nodes" : "$Elements");
@@ -708,11 +691,10 @@ static rs_mesh *resolve(lexer *lx, msh_data *md)
     lx->section = "$Nodes";
     for (size_t i = 1; i < md->n_nodes && !rs_diag_full(lx->d); i++)
         if (md->nodes[i].tag == md->nodes[i - 1].tag)
-            lex_error(lx, md->nodes[i].line > md->nodes[i - 1].line ? md->nodes[i].line
-                                                                     : md->nodes[i - 1].line,
+            lex_error(lx,
+                      md->nodes[i].line > md->nodes[i - 1].line ? md->nodes[i].line : md->nodes[i - 1].line,
                       "node tag %lld given twice (also on line %d)", md->nodes[i].tag,
-                      md->nodes[i].line > md->nodes[i - 1].line ? md->nodes[i - 1].line
-                                                               : md->nodes[i].line);
+                      md->nodes[i].line > md->nodes[i - 1].line ? md->nodes[i - 1].line : md->nodes[i].line);
     if (lx->n_err) return NULL;
     qsort(md->elems, md->n_elems, sizeof *md->elems, cmp_elem);
     lx->section = "$Elements";
@@ -724,8 +706,7 @@ static rs_mesh *resolve(lexer *lx, msh_data *md)
         for (int k = 0; k < 2; k++) {
             node_rec *nr = find_node(md, er->node[k]);
             if (!nr)
-                lex_error(lx, er->line, "element %lld refers to unknown node %lld", er->tag,
-                          er->node[k]);
+                lex_error(lx, er->line, "element %lld refers to unknown node %lld", er->tag, er->node[k]);
             else
                 nr->index = 0; /* used */
         }
@@ -741,11 +722,11 @@ static rs_mesh *resolve(lexer *lx, msh_data *md)
         char found[256] = "";
         size_t used = 0;
         for (int j = 0; j < md->n_names && used < sizeof found; j++) {
-            int w = snprintf(found + used, sizeof found - used, "%s\"%s\"", used ? ", " : "",
-                             md->names[j].name);
+            int w =
+                snprintf(found + used, sizeof found - used, "%s\"%s\"", used ? ", " : "", md->names[j].name);
             if (w > 0) used += (size_t)w;
         }
-        int line = md->line_names ? md->line_names
+        int line = md->line_names      ? md->line_names
                    : md->line_entities ? md->line_entities
                                        : md->line_elements;
         lx->section = md->line_names ? "$PhysicalNames" : md->line_entities ? "$Entities" : "$Elements";
@@ -783,8 +764,7 @@ static rs_mesh *resolve(lexer *lx, msh_data *md)
     return m;
 }
 
-int rs_mesh_read(const char *path, rs_mesh **out, rs_diag *d)
-{
+int rs_mesh_read(const char *path, rs_mesh **out, rs_diag *d) {
     *out = NULL;
     lexer lx = {0};
     lx.path = path;

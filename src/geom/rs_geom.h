@@ -29,13 +29,13 @@ const char *rs_mesh_group_name(int group);
  * (reference state): spring axis z, adjusting seat plane z = 0, striking seat
  * plane z = L_0 (docs/helix.md 1). */
 typedef struct rs_mesh {
-    int n_node;          /* nodes */
-    int n_elem;          /* 2-node line elements */
-    double *xyz;         /* n_node x 3 node positions [m] */
-    int *elem;           /* n_elem x 2 node indices, 0-based */
-    int *elem_group;     /* n_elem: rs_mesh_group of each element */
-    int *node_end;       /* n_node: RS_MESH_WIRE, RS_MESH_ADJUSTING_END or RS_MESH_STRIKING_END */
-    char source[256];    /* file it was read from ("" when generated) */
+    int n_node;       /* nodes */
+    int n_elem;       /* 2-node line elements */
+    double *xyz;      /* n_node x 3 node positions [m] */
+    int *elem;        /* n_elem x 2 node indices, 0-based */
+    int *elem_group;  /* n_elem: rs_mesh_group of each element */
+    int *node_end;    /* n_node: RS_MESH_WIRE, RS_MESH_ADJUSTING_END or RS_MESH_STRIKING_END */
+    char source[256]; /* file it was read from ("" when generated) */
 } rs_mesh;
 
 /* A mesh with room for n_node nodes and n_elem elements, all zero (every

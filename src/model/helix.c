@@ -8,12 +8,18 @@
 #include "rs_model.h"
 
 /* docs/helix.md 5: 6 dofs per node (u_x u_y u_z r_x r_y r_z), dof 6 n + c.
- * Seats: every node of the adjusting dead coil has u_x = u_y = u_z = 0;
- * every node of the striking dead coil has u_x = u_y = 0 and
- * u_z = -(L_0 - L).  Rotations stay free: the translations of a whole,
- * curved coil hold them. */
-rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, rs_diag *d)
-{
+ * Seats: a closed, ground end coil is pressed flat onto its seat along its
+ * whole turn, so every node of the adjusting dead coil is held in all six
+ * dofs at 0, and every node of the striking dead coil is held at
+ * u_z = -(L_0 - L) (the precompression), all other dofs 0.  Holding only the
+ * translations (rotations free) also gives a non-singular K, but lets the
+ * seated wire roll about its own centreline: that makes about 0.35 of a coil
+ * of the dead coils active and the rate 3-4 % softer than G d^4/(8 D^3 n_a)
+ * for n_a = 8 (docs/helix.md 5 has the numbers).  SEAT_HOLDS_ROTATIONS = 0
+ * selects that variant. */
+#define SEAT_HOLDS_ROTATIONS 1
+
+rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, rs_diag *d) {
     const char *file = mesh->source[0] ? mesh->source : NULL;
     if (!(s->wire_d > 0) || !(s->youngs > 0) || !(s->density > 0) || !(s->poisson > -1.0) ||
         !(s->poisson < 0.5) || !isfinite(s->free_length - s->installed_length)) {
@@ -22,25 +28,27 @@ rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, r
         return NULL;
     }
     int n_seated[3] = {0, 0, 0};
-    for (int i = 0; i < mesh->n_node; i++) n_seated[mesh->node_end[i]]++;
+    for (int i = 0; i < mesh->n_node; i++)
+        n_seated[mesh->node_end[i]]++;
     if (!n_seated[RS_MESH_ADJUSTING_END] || !n_seated[RS_MESH_STRIKING_END]) {
         rs_diag_error(d, file, 0, "mesh", "no seated nodes on the %s end: the spring is unrestrained",
                       n_seated[RS_MESH_ADJUSTING_END] ? "striking" : "adjusting");
         return NULL;
     }
-    int n_fixed = 3 * (n_seated[RS_MESH_ADJUSTING_END] + n_seated[RS_MESH_STRIKING_END]);
+    int per_node = SEAT_HOLDS_ROTATIONS ? 6 : 3;
+    int n_fixed = per_node * (n_seated[RS_MESH_ADJUSTING_END] + n_seated[RS_MESH_STRIKING_END]);
     /* upper triangle of each 12 x 12 stiffness: 78 entries; G: 6 */
     rs_model *m = rs_model_alloc(RS_MODEL_HELIX, mesh->n_node, 6, n_fixed, (size_t)mesh->n_elem * 78);
     if (!m) {
-        rs_diag_error(d, NULL, 0, NULL, "out of memory building a %d-element helix model",
-                      mesh->n_elem);
+        rs_diag_error(d, NULL, 0, NULL, "out of memory building a %d-element helix model", mesh->n_elem);
         return NULL;
     }
     rs_section sec;
     rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &sec);
     for (int i = 0; i < mesh->n_node; i++) {
         const double *x = mesh->xyz + 3 * i;
-        for (int c = 0; c < 3; c++) m->node_xyz[3 * i + c] = x[c];
+        for (int c = 0; c < 3; c++)
+            m->node_xyz[3 * i + c] = x[c];
         /* P x0 with P = diag(0, 1, 1) (theory 1): the load acts on u_y, u_z */
         m->pos[6 * i + 1] = x[1];
         m->pos[6 * i + 2] = x[2];
@@ -58,8 +66,8 @@ rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, r
         double ke[144], ge[144];
         double len = rs_beam_stiffness(&sec, x1, x2, ref, ke);
         if (len == 0.0) {
-            rs_diag_error(d, file, 0, "mesh", "element %d has zero length (nodes %d and %d coincide)",
-                          e + 1, a + 1, b + 1);
+            rs_diag_error(d, file, 0, "mesh", "element %d has zero length (nodes %d and %d coincide)", e + 1,
+                          a + 1, b + 1);
             status = RS_ERR_INPUT;
             break;
         }
@@ -70,14 +78,11 @@ rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, r
             dof[c] = 6 * a + c;
             dof[6 + c] = 6 * b + c;
         }
-        double g4[16] = {ge[12 * 1 + 1], 0, ge[12 * 1 + 7], 0,
-                         0, ge[12 * 2 + 2], 0, ge[12 * 2 + 8],
-                         ge[12 * 7 + 1], 0, ge[12 * 7 + 7], 0,
-                         0, ge[12 * 8 + 2], 0, ge[12 * 8 + 8]};
+        double g4[16] = {ge[12 * 1 + 1], 0, ge[12 * 1 + 7], 0, 0, ge[12 * 2 + 2], 0, ge[12 * 2 + 8],
+                         ge[12 * 7 + 1], 0, ge[12 * 7 + 7], 0, 0, ge[12 * 8 + 2], 0, ge[12 * 8 + 8]};
         status = rs_triplet_add_block(m->K, 12, dof, ke);
         if (status == RS_OK) status = rs_triplet_add_block(m->G, 4, gdof, g4);
-        if (status != RS_OK)
-            rs_diag_error(d, NULL, 0, NULL, "out of memory assembling the helix model");
+        if (status != RS_OK) rs_diag_error(d, NULL, 0, NULL, "out of memory assembling the helix model");
     }
     if (status != RS_OK) {
         rs_model_free(m);
@@ -88,7 +93,7 @@ rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, r
     for (int i = 0; i < mesh->n_node; i++) {
         int end = mesh->node_end[i];
         if (end == RS_MESH_WIRE) continue;
-        for (int c = 0; c < 3; c++) {
+        for (int c = 0; c < per_node; c++) {
             m->fixed[k] = 6 * i + c;
             if (end == RS_MESH_ADJUSTING_END) {
                 m->fixed_u[k] = 0.0;
@@ -113,7 +118,7 @@ rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, r
         rs_diag_warning(d, file, 0, "mesh",
                         "the wire spans z = %.4g .. %.4g mm, the spring (L_0 = %.4g mm, d = %.4g mm) "
                         "expects %.4g .. %.4g mm",
-                        lo[2] * 1e3, hi[2] * 1e3, s->free_length * 1e3, s->wire_d * 1e3,
-                        want_lo * 1e3, want_hi * 1e3);
+                        lo[2] * 1e3, hi[2] * 1e3, s->free_length * 1e3, s->wire_d * 1e3, want_lo * 1e3,
+                        want_hi * 1e3);
     return m;
 }

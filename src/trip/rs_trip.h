@@ -121,6 +121,7 @@ typedef struct rs_trip_onset {
     int fp_status;     /* status of the fixed-point iteration */
     double omega_fp;   /* its result [rad/s] */
     int fp_iterations; /* its iteration count */
+    int liftoff;       /* 1: a spring seat lifts off at the root (its force taken as 0) */
 } rs_trip_onset;
 
 typedef enum rs_trip_sequence {

@@ -1,0 +1,131 @@
+/* estimate.c: the paper's energy-based trip-speed estimate (P34-P41) by nested adaptive quadrature */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <string.h>
+
+#include "trip_impl.h"
+
+#define W_RTOL 1e-12 /* inner integral W(x) */
+#define V_RTOL 1e-10 /* outer integral of v(x) */
+
+/* One travel: a body of mass m moving x in [0, X] under the net force F(x)
+ * at the fixed speed omega (docs/trip.md eq. T10-T12). */
+typedef struct travel {
+    const rs_trip_params *p;
+    int inner;       /* 1: inner plunger over x_max (F_2); 0: the pair over H (F_1) */
+    double q2_pair;  /* inner position while the pair moves [m] */
+    double omega;    /* [rad/s] */
+    double friction; /* rest friction subtracted (P34, P40) [N] */
+    double mass;     /* [kg] */
+    double f_scale;  /* |F| scale for the W < 0 test [N] */
+    double w_min;    /* most negative W met [J] */
+    double x_neg;    /* where [m] */
+} travel;
+
+/* F_2(x) = m_h2 w^2 (r_0 + x) - f_2 - S_2(x)             (P34)
+ * F_1(x) = Q_1(q1 = x, q2 = q2_pair) - f_1 at omega       (P40, see docs/trip.md) */
+static int net_force(double x, void *ctx, double *f)
+{
+    travel *tr = ctx;
+    trip_forces fo;
+    int st = tr->inner ? trip_eval_forces(tr->p, tr->omega, 0.0, 0.0, x, 0.0, 0.0, &fo)
+                       : trip_eval_forces(tr->p, tr->omega, 0.0, x, tr->q2_pair, 0.0, 0.0, &fo);
+    if (st != RS_OK) return st;
+    *f = fo.q[tr->inner ? TRIP_Q2 : TRIP_Q1] - tr->friction;
+    return RS_OK;
+}
+
+/* integrand of int_0^X v(x) dx after x = s^2 (dx = 2 s ds), which removes the
+ * sqrt(x) behaviour of v at x = 0 when F(0) > 0 (P35) */
+static int speed_integrand(double s, void *ctx, double *g)
+{
+    travel *tr = ctx;
+    double x = s * s, w, err;
+    if (x == 0.0) {
+        *g = 0.0;
+        return RS_OK;
+    }
+    int st = trip_integrate(net_force, tr, 0.0, x, 1e-14 * tr->f_scale * x, W_RTOL, &w, &err);
+    if (st != RS_OK) return st;
+    if (w < tr->w_min) {
+        tr->w_min = w;
+        tr->x_neg = x;
+    }
+    /* W may dip below 0 by the root's rounding right at an exact onset */
+    double v = w > 0.0 ? sqrt(2.0 * w / tr->mass) : 0.0;
+    *g = 2.0 * s * v;
+    return RS_OK;
+}
+
+/* t = X^2 / int_0^X v dx (P38, P39); vbar = int v dx / X (P37). */
+static int travel_time(travel *tr, double len, double *t, double *vbar, rs_diag *d,
+                       const char *what)
+{
+    double f0, f1, integral, err;
+    int st;
+    if ((st = net_force(0.0, tr, &f0)) != RS_OK || (st = net_force(len, tr, &f1)) != RS_OK) {
+        rs_diag_error(d, NULL, 0, "trip", "paper estimate, %s: %s", what, rs_strerror(st));
+        return st;
+    }
+    tr->f_scale = fabs(f0) + fabs(f1);
+    tr->w_min = 0.0;
+    tr->x_neg = 0.0;
+    st = trip_integrate(speed_integrand, tr, 0.0, sqrt(len), 0.0, V_RTOL, &integral, &err);
+    if (st != RS_OK) {
+        rs_diag_error(d, NULL, 0, "trip", "paper estimate, %s: quadrature failed (%s)", what,
+                      rs_strerror(st));
+        return st;
+    }
+    if (tr->w_min < -1e-9 * tr->f_scale * len || !(integral > 0.0)) {
+        rs_diag_error(d, NULL, 0, "trip",
+                      "paper estimate, %s: the work W(x) of the net force is negative at "
+                      "x = %.6g mm (the plunger would stop there: it does not snap at %.6g rpm), "
+                      "so (P35) has no real speed; use the simulation",
+                      what, tr->x_neg * 1e3, tr->omega / RS_RPM);
+        return RS_ERR_PHYSICS;
+    }
+    *vbar = integral / len;
+    *t = len * len / integral;
+    return RS_OK;
+}
+
+int rs_trip_paper_estimate(const rs_trip_params *p, const rs_trip_static *s, rs_trip_estimate *e,
+                           rs_diag *d)
+{
+    int st;
+    memset(e, 0, sizeof *e);
+    if (s->status != RS_OK) return e->status = s->status;
+    travel tr = {0};
+    tr.p = p;
+    double omega_start1;
+    if (s->sequence == RS_SEQ_BOTH_AT_ONCE) {
+        /* no inner travel: the pair starts with the inner plunger seated */
+        e->omega_1 = omega_start1 = s->pair_seated.omega;
+        tr.q2_pair = 0.0;
+    } else {
+        if (s->sequence == RS_SEQ_OUTER_DURING_INNER)
+            rs_diag_warning(d, NULL, 0, "trip",
+                            "paper estimate: the outer plunger lifts during the inner travel "
+                            "(P30), which the estimate ignores");
+        e->omega_2 = s->inner.omega;
+        tr.inner = 1;
+        tr.omega = e->omega_2;
+        tr.friction = s->f_2;
+        tr.mass = p->m_h2;
+        if ((st = travel_time(&tr, p->x_max, &e->t_2, &e->vbar_2, d, "inner travel")) != RS_OK)
+            return e->status = st;
+        /* the pair starts when the inner is at the top and the pair can move */
+        e->omega_1 = fmax(s->inner.omega, s->pair_top.omega);
+        omega_start1 = fmax(s->inner.omega + e->t_2 * p->beta, s->pair_top.omega);
+        tr.q2_pair = p->x_max;
+    }
+    tr.inner = 0;
+    tr.omega = e->omega_1;
+    tr.friction = p->mu_1 * (p->m_h1 * p->d_1 + p->m_h2 * (p->r_0 + tr.q2_pair)) * p->beta;
+    tr.mass = p->m_h1 + p->m_h2;
+    if ((st = travel_time(&tr, p->stroke, &e->t_1, &e->vbar_1, d, "pair travel")) != RS_OK)
+        return e->status = st;
+    e->omega_trip = omega_start1 + e->t_1 * p->beta; /* (P41) */
+    if (!isfinite(e->omega_trip)) return e->status = RS_ERR_NUMERIC;
+    return e->status = RS_OK;
+}
