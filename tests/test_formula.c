@@ -116,6 +116,32 @@ START_TEST(critical_and_liftoff)
 }
 END_TEST
 
+START_TEST(seated_variant)
+{
+    rs_spring s = inner_spring();
+    double w = 0.3 * rs_spring_critical_speed(&s), za = 0.004, ca, ch, pa, ph;
+    /* no dead coils: the seated variant is the plain closed form shifted by d/2 at each end */
+    rs_spring bare = s;
+    bare.n_dead = 0;
+    rs_spring_derive(&bare);
+    ck_assert_int_eq(rs_spring_end_forces_seated(&bare, za, w, &ca, &ch), RS_OK);
+    rs_rotating_end_forces(bare.rate, bare.mass, rs_spring_precompression(&bare), za + bare.wire_d / 2,
+                           za + bare.installed_length - bare.wire_d / 2, w, &pa, &ph);
+    ck_assert_rel(ca, pa, 1e-14);
+    ck_assert_rel(ch, ph, 1e-14);
+    /* the seats still carry the whole centrifugal load as phi -> 0 */
+    for (double f = 1e-2; f > 1e-5; f /= 10) {
+        double wf = f * rs_spring_critical_speed(&s);
+        ck_assert_int_eq(rs_spring_end_forces_seated(&s, za, wf, &ca, &ch), RS_OK);
+        double cf = s.mass * wf * wf * (2 * za + s.installed_length) / 2;
+        ck_assert_rel(ch - ca, cf, 2 * f * f * 10);
+    }
+    /* at rest: k l */
+    ck_assert_int_eq(rs_spring_end_forces_seated(&s, za, 0.0, &ca, &ch), RS_OK);
+    ck_assert_rel(ca, s.rate * rs_spring_precompression(&s), 1e-15);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("formula");
@@ -126,6 +152,7 @@ int main(void)
     tcase_add_test(tc, mirror_swaps_ends);
     tcase_add_test(tc, series_matches_direct);
     tcase_add_test(tc, critical_and_liftoff);
+    tcase_add_test(tc, seated_variant);
     suite_add_tcase(s, tc);
     return rs_test_main(s);
 }

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "rs_case.h"
+#include "rs_geom.h"
 #include "rs_output.h"
 #include "rs_verify.h"
 
@@ -42,8 +43,9 @@ static int parse_args(int argc, char **argv, verify_args *a, rs_diag *d)
         }
     }
     if (!a->case_path) return rs_cli_usage_error(d, "verify", "missing CASE file");
-    if (a->model && strcmp(a->model, "chain") && strcmp(a->model, "bar") && strcmp(a->model, "all"))
-        return rs_cli_usage_error(d, "verify", "--model expects chain, bar or all (got \"%s\")", a->model);
+    if (a->model && strcmp(a->model, "chain") && strcmp(a->model, "bar") && strcmp(a->model, "helix") &&
+        strcmp(a->model, "all"))
+        return rs_cli_usage_error(d, "verify", "--model expects chain, bar, helix or all (got \"%s\")", a->model);
     if (a->plot && !rs_plot_terminal(a->plot))
         return rs_cli_usage_error(d, "verify", "--plot expects a .png, .svg or .pdf file (got \"%s\")",
                                   a->plot);
@@ -60,10 +62,35 @@ static int select_models(const verify_args *a, const rs_case *c, rs_model_kind *
     if (!strcmp(a->model, "all")) {
         kinds[0] = RS_MODEL_CHAIN;
         kinds[1] = RS_MODEL_BAR;
-        return 2;
+        kinds[2] = RS_MODEL_HELIX;
+        return 3;
     }
-    kinds[0] = !strcmp(a->model, "chain") ? RS_MODEL_CHAIN : RS_MODEL_BAR;
+    kinds[0] = !strcmp(a->model, "chain") ? RS_MODEL_CHAIN : !strcmp(a->model, "bar") ? RS_MODEL_BAR : RS_MODEL_HELIX;
     return 1;
+}
+
+/* The case's spring as a model of the given kind; the helix from fe.mesh or
+ * generated at fe.per_coil elements per coil. */
+static rs_model *build_model(const rs_case *c, rs_model_kind kind, int elements, int *status, rs_diag *d)
+{
+    *status = RS_ERR_INPUT;
+    if (kind != RS_MODEL_HELIX) return rs_model_build_1d(&c->spring, kind, elements, c->fe.mass, d);
+    rs_mesh *mesh = NULL;
+    if (c->fe.mesh[0]) {
+        *status = rs_mesh_read(c->fe.mesh, &mesh, d);
+        if (*status != RS_OK) return NULL;
+        *status = RS_ERR_INPUT;
+    } else {
+        mesh = rs_mesh_helix(&c->spring, c->fe.per_coil, d);
+        if (!mesh) return NULL;
+    }
+    rs_model *m = rs_model_build_helix(&c->spring, mesh, d);
+    if (m)
+        printf("\nHelix mesh %s: %d nodes, %d beam elements, %d dofs, wire %.6g mm, mass %.6g g\n",
+               c->fe.mesh[0] ? c->fe.mesh : "(generated)", mesh->n_node, mesh->n_elem, m->n_dof,
+               rs_mesh_wire_length(mesh) * 1e3, m->mass * 1e3);
+    rs_mesh_free(mesh);
+    return m;
 }
 
 int rs_cmd_verify(int argc, char **argv, rs_diag *d)
@@ -86,21 +113,19 @@ int rs_cmd_verify(int argc, char **argv, rs_diag *d)
     }
     rs_case_echo(stdout, &c);
     for (int k = 0; k < n_models && status == RS_OK; k++) {
-        if (kinds[k] == RS_MODEL_HELIX) {
-            rs_diag_error(d, c.path, 0, "fe.model", "the helix model is not available yet (use chain or bar)");
-            status = RS_ERR_INPUT;
-            break;
-        }
-        rs_model *m = rs_model_build_1d(&c.spring, kinds[k], elements, c.fe.mass, d);
-        if (!m) {
-            status = RS_ERR_NOMEM;
-            break;
-        }
+        rs_model *m = build_model(&c, kinds[k], elements, &status, d);
+        if (!m) break;
+        status = RS_OK;
         rs_verify_row *mine = rows + (size_t)k * (size_t)per_model;
         status = rs_verify_run(&c.spring, m, c.n_speeds, c.speeds, c.n_offsets, c.offsets, mine,
                                rs_cli_progress, "verify", d);
-        rs_model_free(m);
         if (status == RS_OK) rs_verify_print(stdout, &c, mine, per_model, elements);
+        if (status == RS_OK && kinds[k] == RS_MODEL_HELIX) {
+            double rate;
+            status = rs_verify_fe_rate(&c.spring, m, &rate, d);
+            if (status == RS_OK) rs_verify_print_helix(stdout, &c, mine, per_model, rate);
+        }
+        rs_model_free(m);
     }
     int refused = 0;
     for (int i = 0; status == RS_OK && i < per_model * n_models; i++) refused += rows[i].note[0] != '\0';

@@ -15,10 +15,16 @@ static const char usage_text[] =
     "Rotating helical springs and double-plunger overspeed trip bolts.\n"
     "\n"
     "commands:\n"
-    "  verify CASE [--model chain|bar] [--elements N] [--csv FILE] [--plot FILE.png|.svg|.pdf]\n"
+    "  verify CASE [--model chain|bar|helix|all] [--elements N] [--csv FILE] [--plot FILE.png|.svg|.pdf]\n"
     "                 FE seat forces of the case's spring against the closed form,\n"
     "                 for every speed x adjusting-end position of the case\n"
+    "  mesh CASE [-o FILE.msh] [--per-coil N]\n"
+    "                 the wire centreline of the case's spring (Gmsh MSH 4.1)\n"
     "  info CASE      rate, mass, solid length, critical speed, stress (Wahl)\n"
+    "  curve CASE --spring NAME -o FILE.csv [--model bar|helix] [--elements N] [--speeds N]\n"
+    "             [--lengths N] [--positions N] [--max-speed SPEED]\n"
+    "                 FE seat forces of one trip-case spring over length x speed x position\n"
+    "                 (a table for spring_model = \"curves:FILE\")\n"
     "  trip CASE [--method paper|dynamic|both] [--csv FILE] [--plot FILE] [--summary FILE]\n"
     "                 static onsets, sequence and trip speed of a trip case\n"
     "  sweep CASE --set KEY=FROM:TO:STEPS [--method ...] [--csv FILE] [--plot FILE]\n"
@@ -95,6 +101,10 @@ int main(int argc, char **argv)
         status = rs_cmd_verify(argc - 1, argv + 1, d);
     } else if (!strcmp(cmd, "info")) {
         status = rs_cmd_info(argc - 1, argv + 1, d);
+    } else if (!strcmp(cmd, "curve")) {
+        status = rs_cmd_curve(argc - 1, argv + 1, d);
+    } else if (!strcmp(cmd, "mesh")) {
+        status = rs_cmd_mesh(argc - 1, argv + 1, d);
     } else if (!strcmp(cmd, "trip")) {
         status = rs_cmd_trip(argc - 1, argv + 1, d);
     } else if (!strcmp(cmd, "sweep")) {

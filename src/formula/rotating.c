@@ -61,3 +61,24 @@ int rs_spring_end_forces(const rs_spring *s, double z_a, double omega, double *c
     return rs_rotating_end_forces(s->rate, s->mass, rs_spring_precompression(s), z_a,
                                   z_a + s->installed_length, omega, c_adjusting, c_striking);
 }
+
+int rs_spring_end_forces_seated(const rs_spring *s, double z_a, double omega, double *c_adjusting,
+                                double *c_striking)
+{
+    double n_all = s->n_active + 2.0 * s->n_dead;
+    double m_active = s->mass * s->n_active / n_all;
+    double m_dead = s->mass * s->n_dead / n_all; /* per end */
+    double z_h = z_a + s->installed_length;
+    double dead_height = s->wire_d * (s->n_dead + 0.5); /* seat to the first active coil's centreline */
+    double ca, ch;
+    int status = rs_rotating_end_forces(s->rate, m_active, rs_spring_precompression(s), z_a + dead_height,
+                                        z_h - dead_height, omega, &ca, &ch);
+    if (status == RS_CRITICAL) return status;
+    /* each dead coil's centrifugal load, at its centroid d (1 + n_dead)/2 from its seat */
+    double w2 = omega * omega, arm = 0.5 * s->wire_d * (1.0 + s->n_dead);
+    ca -= m_dead * w2 * (z_a + arm);
+    ch += m_dead * w2 * (z_h - arm);
+    *c_adjusting = ca;
+    *c_striking = ch;
+    return (ca < 0.0 || ch < 0.0) ? RS_LIFTOFF : RS_OK;
+}

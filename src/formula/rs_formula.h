@@ -64,4 +64,12 @@ int rs_rotating_end_forces(double k, double m_s, double l, double z_a, double z_
 int rs_spring_end_forces(const rs_spring *s, double z_a, double omega, double *c_adjusting,
                          double *c_striking);
 
+/* "Seated" variant (docs/theory.md 2.8): the dead coils are rigid rings on
+ * their seats, whose own centrifugal load goes straight into that seat; only
+ * the active coils (mass m_s n_a/(n_a + 2 n_dead), between z_a + d (n_dead +
+ * 1/2) and z_h - d (n_dead + 1/2)) act as the continuous spring of rate k.
+ * Same returns as rs_rotating_end_forces; its critical speed is higher. */
+int rs_spring_end_forces_seated(const rs_spring *s, double z_a, double omega, double *c_adjusting,
+                                double *c_striking);
+
 #endif /* RS_FORMULA_H */

@@ -7,7 +7,7 @@
 #include "rs_geom.h"
 /* rs_spring is a plain data struct; geom reads its geometry fields only and
  * links nothing from formula (see docs/helix.md, "Build notes"). */
-#include "../formula/rs_formula.h"
+#include "rs_formula.h"
 
 const char *rs_mesh_group_name(int group) {
     switch (group) {

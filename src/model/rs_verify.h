@@ -14,6 +14,11 @@ typedef struct rs_verify_row {
     int closed_status;   /* RS_OK, RS_LIFTOFF (values set) or RS_CRITICAL (unset) */
     double fe_adjusting, fe_striking;         /* compressive seat forces, FE [N] */
     double closed_adjusting, closed_striking; /* the same, closed form [N] */
+    double closed_fe_rate_adjusting, closed_fe_rate_striking; /* closed form with the FE's own
+                                                                 static rate instead of k [N] */
+    int seated_status;   /* status of the seated variant */
+    double seated_adjusting, seated_striking; /* closed form with the FE rate, dead coils rigid
+                                                 on their seats [N] */
     double centrifugal;  /* total centrifugal load along z on the FE spring [N] */
     rs_end_load fe_adjusting_load, fe_striking_load; /* full seat loads (helix) */
     char note[200];      /* why a value is missing or suspicious; "" if none */
@@ -25,6 +30,9 @@ typedef struct rs_verify_row {
 int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const double *omega,
                   int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
                   void *ctx, rs_diag *d);
+/* The FE model's static rate: the striking seat force at rest over the
+ * precompression [N/m].  RS_OK or a solver failure. */
+int rs_verify_fe_rate(const rs_spring *s, const rs_model *m, double *rate, rs_diag *d);
 
 /* Relative difference (fe - closed)/closed, NAN when either is missing. */
 double rs_verify_rel_diff(double fe, double closed, int fe_ok, int closed_ok);

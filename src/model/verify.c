@@ -13,6 +13,17 @@ double rs_verify_rel_diff(double fe, double closed, int fe_ok, int closed_ok)
     return (fe - closed) / closed;
 }
 
+int rs_verify_fe_rate(const rs_spring *s, const rs_model *m, double *rate, rs_diag *d)
+{
+    double omega = 0.0, za = 0.0;
+    rs_model_point pt;
+    int status = rs_model_sweep(m, 1, &omega, 1, &za, &pt, NULL, NULL, d);
+    if (status != RS_OK) return status;
+    if (pt.status != RS_OK) return RS_ERR_NUMERIC;
+    *rate = pt.c_striking / rs_spring_precompression(s);
+    return RS_OK;
+}
+
 int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const double *omega,
                   int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
                   void *ctx, rs_diag *d)
@@ -20,7 +31,11 @@ int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const doub
     size_t n = (size_t)n_speed * (size_t)n_offset;
     rs_model_point *pts = calloc(n ? n : 1, sizeof *pts);
     if (!pts) return RS_ERR_NOMEM;
-    int status = rs_model_sweep(m, n_speed, omega, n_offset, z_a, pts, progress, ctx, d);
+    double fe_rate = s->rate;
+    int status = rs_spring_precompression(s) > 0 ? rs_verify_fe_rate(s, m, &fe_rate, d) : RS_OK;
+    rs_spring with_fe_rate = *s;
+    with_fe_rate.rate = fe_rate;
+    if (status == RS_OK) status = rs_model_sweep(m, n_speed, omega, n_offset, z_a, pts, progress, ctx, d);
     double omega_c = rs_spring_critical_speed(s);
     for (size_t i = 0; status == RS_OK && i < n; i++) {
         rs_verify_row *row = &rows[i];
@@ -32,6 +47,12 @@ int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const doub
         row->z_h = pt->z_a + s->installed_length;
         row->closed_status = rs_spring_end_forces(s, row->z_a, row->omega, &row->closed_adjusting,
                                                   &row->closed_striking);
+        if (rs_spring_end_forces(&with_fe_rate, row->z_a, row->omega, &row->closed_fe_rate_adjusting,
+                                 &row->closed_fe_rate_striking) == RS_CRITICAL)
+            row->closed_fe_rate_adjusting = row->closed_fe_rate_striking = NAN;
+        row->seated_status = rs_spring_end_forces_seated(&with_fe_rate, row->z_a, row->omega, &row->seated_adjusting,
+                                                         &row->seated_striking);
+        if (row->seated_status == RS_CRITICAL) row->seated_adjusting = row->seated_striking = NAN;
         /* no FE number at or past the continuous critical speed either: the
          * discrete model may still be definite there, but it is meaningless */
         row->fe_status = (pt->status == RS_OK && row->closed_status != RS_CRITICAL) ? RS_OK : RS_CRITICAL;

@@ -17,6 +17,9 @@ void rs_spring_print_info(FILE *f, const rs_spring *s);
 
 /* Print the verify table of n rows (one model) to f. */
 void rs_verify_print(FILE *f, const rs_case *c, const rs_verify_row *rows, int n, int elements);
+/* The helix's static rate against the formula, and its differences from the
+ * closed form with the formula rate, with its own rate and seated; lateral forces. */
+void rs_verify_print_helix(FILE *f, const rs_case *c, const rs_verify_row *rows, int n, double fe_rate);
 /* Write rows as CSV (header: model,speed_rpm,z_a_m,z_h_m,fe_adjusting_N,
  * fe_striking_N,closed_adjusting_N,closed_striking_N,rel_diff_adjusting,
  * rel_diff_striking,centrifugal_N,note), %.17g numbers, atomically. */

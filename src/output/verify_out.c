@@ -50,6 +50,40 @@ void rs_verify_print(FILE *f, const rs_case *c, const rs_verify_row *rows, int n
     }
 }
 
+void rs_verify_print_helix(FILE *f, const rs_case *c, const rs_verify_row *rows, int n, double fe_rate)
+{
+    const rs_spring *s = &c->spring;
+    double k = s->rate;
+    fprintf(f, "\nHelix against the closed form, part by part\n");
+    fprintf(f, "  static rate of the helix k_FE = %.6g N/mm; formula G d^4/(8 D^3 n_a) = %.6g N/mm (%+.3f %%)\n",
+            fe_rate * 1e-3, k * 1e-3, 100 * (fe_rate - k) / k);
+    fprintf(f, "  'k_FE' = closed form with the helix's own rate (what remains is rotation);\n"
+               "  'seated' = the same, and the dead coils rigid on their seats (their load goes to their seat)\n");
+    fprintf(f, "  %9s %8s | %9s %9s | %9s %9s | %9s %9s | %9s %9s\n", "speed", "z_a", "FE-formula", "",
+            "FE-k_FE", "", "FE-seated", "", "F_y adj.", "F_y str.");
+    fprintf(f, "  %9s %8s | %9s %9s | %9s %9s | %9s %9s | %9s %9s\n", "rpm", "mm", "C_a %", "C_h %", "C_a %",
+            "C_h %", "C_a %", "C_h %", "N", "N");
+    for (int i = 0; i < n; i++) {
+        const rs_verify_row *r = &rows[i];
+        int fe = r->fe_status == RS_OK;
+        fprintf(f, "  %9.1f %8.3f | ", r->omega / RS_RPM, r->z_a * 1e3);
+        const double pairs[3][2] = {{r->closed_adjusting, r->closed_striking},
+                                    {r->closed_fe_rate_adjusting, r->closed_fe_rate_striking},
+                                    {r->seated_adjusting, r->seated_striking}};
+        for (int j = 0; j < 3; j++) {
+            int ok = fe && isfinite(pairs[j][0]) && isfinite(pairs[j][1]) && r->closed_status != RS_CRITICAL;
+            cell(f, 100 * rs_verify_rel_diff(r->fe_adjusting, pairs[j][0], ok, ok), 1, "%*.3f", 9);
+            fputc(' ', f);
+            cell(f, 100 * rs_verify_rel_diff(r->fe_striking, pairs[j][1], ok, ok), 1, "%*.3f", 9);
+            fputs(" | ", f);
+        }
+        cell(f, r->fe_adjusting_load.force[1], fe, "%*.4f", 9);
+        fputc(' ', f);
+        cell(f, r->fe_striking_load.force[1], fe, "%*.4f", 9);
+        fprintf(f, "  %s\n", r->note);
+    }
+}
+
 static void csv_num(FILE *f, double x, int ok)
 {
     char buf[40];
@@ -62,7 +96,10 @@ int rs_verify_write_csv(const char *path, const rs_verify_row *rows, int n, rs_d
     int status = rs_outfile_open(&o, path, d);
     if (status != RS_OK) return status;
     fprintf(o.f, "model,speed_rpm,z_a_m,z_h_m,fe_adjusting_N,fe_striking_N,closed_adjusting_N,"
-                 "closed_striking_N,rel_diff_adjusting,rel_diff_striking,centrifugal_N,note\n");
+                 "closed_striking_N,rel_diff_adjusting,rel_diff_striking,centrifugal_N,"
+                 "closed_fe_rate_adjusting_N,closed_fe_rate_striking_N,seated_adjusting_N,seated_striking_N,"
+                 "fe_adjusting_Fx_N,fe_adjusting_Fy_N,fe_striking_Fx_N,fe_striking_Fy_N,"
+                 "fe_adjusting_Mx_Nm,fe_adjusting_My_Nm,fe_striking_Mx_Nm,fe_striking_My_Nm,note\n");
     for (int i = 0; i < n; i++) {
         const rs_verify_row *r = &rows[i];
         int fe = r->fe_status == RS_OK, cl = r->closed_status != RS_CRITICAL;
@@ -80,6 +117,19 @@ int rs_verify_write_csv(const char *path, const rs_verify_row *rows, int n, rs_d
         csv_num(o.f, da, isfinite(da));
         csv_num(o.f, dh, isfinite(dh));
         csv_num(o.f, r->centrifugal, fe);
+        csv_num(o.f, r->closed_fe_rate_adjusting, cl && isfinite(r->closed_fe_rate_adjusting));
+        csv_num(o.f, r->closed_fe_rate_striking, cl && isfinite(r->closed_fe_rate_striking));
+        csv_num(o.f, r->seated_adjusting, isfinite(r->seated_adjusting));
+        csv_num(o.f, r->seated_striking, isfinite(r->seated_striking));
+        const rs_end_load *ends[2] = {&r->fe_adjusting_load, &r->fe_striking_load};
+        for (int e = 0; e < 2; e++) {
+            csv_num(o.f, ends[e]->force[0], fe);
+            csv_num(o.f, ends[e]->force[1], fe);
+        }
+        for (int e = 0; e < 2; e++) {
+            csv_num(o.f, ends[e]->moment[0], fe);
+            csv_num(o.f, ends[e]->moment[1], fe);
+        }
         /* the note is free text: quote it, doubling any quote */
         fputs(",\"", o.f);
         for (const char *p = r->note; *p; p++) {

@@ -28,7 +28,7 @@ static int write_data(const char *path, const rs_case *c, const rs_verify_row *r
     for (int j = 0; j < n_offset; j++) {
         fprintf(o.f, "# index %d: FE points, z_a = %g mm\n", 2 * j, rows[j].z_a * 1e3);
         fprintf(o.f, "# speed_rpm fe_adjusting_N fe_striking_N closed_adjusting_N closed_striking_N "
-                     "diff_adjusting_pct diff_striking_pct\n");
+                     "diff_adjusting_pct_of_kl diff_striking_pct_of_kl seated_adjusting_N seated_striking_N\n");
         for (int i = 0; i < n_speed; i++) {
             const rs_verify_row *r = &rows[i * n_offset + j];
             int fe = r->fe_status == RS_OK, cl = r->closed_status != RS_CRITICAL;
@@ -37,8 +37,12 @@ static int write_data(const char *path, const rs_case *c, const rs_verify_row *r
             put(o.f, r->fe_striking, fe);
             put(o.f, r->closed_adjusting, cl);
             put(o.f, r->closed_striking, cl);
-            put(o.f, 100 * rs_verify_rel_diff(r->fe_adjusting, r->closed_adjusting, fe, cl), 1);
-            put(o.f, 100 * rs_verify_rel_diff(r->fe_striking, r->closed_striking, fe, cl), 1);
+            /* differences as a share of the preload k l: well defined where a seat force crosses zero */
+            double kl = s->rate * rs_spring_precompression(s);
+            put(o.f, 100 * (r->fe_adjusting - r->closed_adjusting) / kl, fe && cl);
+            put(o.f, 100 * (r->fe_striking - r->closed_striking) / kl, fe && cl);
+            put(o.f, r->seated_adjusting, 1);
+            put(o.f, r->seated_striking, 1);
             fputc('\n', o.f);
         }
         fprintf(o.f, "\n\n# index %d: closed form, z_a = %g mm\n# speed_rpm closed_adjusting_N "
@@ -65,6 +69,7 @@ static int write_script(const char *path, const char *data, const char *figure, 
     const char *data_name = strrchr(data, '/') ? strrchr(data, '/') + 1 : data;
     const char *fig_name = strrchr(figure, '/') ? strrchr(figure, '/') + 1 : figure;
     const rs_spring *s = &c->spring;
+    int helix = rows[0].model == RS_MODEL_HELIX;
     fprintf(f, "# Figure-11-style comparison written by rotspring verify; restyle freely.\n"
                "# Regenerate from this folder with:  gnuplot %s\n"
                "# Data: %s (see the comments in it for the columns).\n\n",
@@ -95,14 +100,20 @@ static int write_script(const char *path, const char *data, const char *figure, 
         fprintf(f, "  data index %d using 1:2 with lines lw 2 dt 2 lc rgb c%d notitle, \\\n", 2 * j + 1, j);
         fprintf(f, "  data index %d using 1:3 with points pt 7 ps 1.1 lc rgb c%d notitle, \\\n", 2 * j, j);
         fprintf(f, "  data index %d using 1:2 with points pt 4 ps 1.1 lc rgb c%d notitle, \\\n", 2 * j, j);
+        if (helix)
+            fprintf(f, "  data index %d using 1:8 with lines lw 1 dt 3 lc rgb c%d notitle, \\\n"
+                       "  data index %d using 1:9 with lines lw 1 dt 3 lc rgb c%d notitle, \\\n",
+                    2 * j, j, 2 * j, j);
     }
+    if (helix)
+        fprintf(f, "  keyentry with lines lw 1 dt 3 lc rgb \"black\" title \"seated formula, k_{FE}\", \\\n");
     fprintf(f, "  keyentry with lines lw 2 lc rgb \"black\" title \"formula, striking\", \\\n"
                "  keyentry with lines lw 2 dt 2 lc rgb \"black\" title \"formula, adjusting\", \\\n"
                "  keyentry with points pt 7 lc rgb \"black\" title \"FE, striking\", \\\n"
                "  keyentry with points pt 4 lc rgb \"black\" title \"FE, adjusting\"\n\n");
     fprintf(f, "set tmargin at screen 0.37\nset bmargin at screen 0.08\n");
     fprintf(f, "set format x \"%%g\"\nset xlabel \"spin speed [rpm]\"\n");
-    fprintf(f, "set ylabel \"(FE − formula) / formula [%%]\"\nunset key\n");
+    fprintf(f, "set ylabel \"(FE − formula) / kl [%%]\"\nunset key\n");
     fprintf(f, "plot \\\n");
     for (int j = 0; j < n_offset; j++)
         fprintf(f,

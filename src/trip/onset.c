@@ -267,5 +267,15 @@ int rs_trip_statics(const rs_trip_params *p, rs_trip_static *s, rs_diag *d)
         s->pair_snaps = (p->m_h1 + p->m_h2) * wp * wp > s->k1_eff;
     }
     if (!isfinite(s->p30_margin)) s->p30_margin = 0.0;
+    const rs_trip_onset *all[5] = {&s->inner, &s->pair_seated, &s->pair_top, &s->inner_top,
+                                   &s->pair_stroke};
+    for (int i = 0; i < 5; i++)
+        if (all[i]->status == RS_OK && all[i]->liftoff) {
+            rs_diag_warning(d, NULL, 0, "trip",
+                            "a spring seat lifts off at the onset %.6g rpm (its force is taken "
+                            "as 0): the rotating spring pulls away from its seat",
+                            RPM(all[i]->omega));
+            break;
+        }
     return s->status = RS_OK;
 }

@@ -44,7 +44,7 @@ struct rs_trip {
     rs_diag *d;         /* borrowed */
     SUNContext sun;
     void *cv;
-    N_Vector y, atol;
+    N_Vector y, yt, atol; /* state, interpolation workspace, absolute tolerances */
     SUNMatrix A;
     SUNLinearSolver ls;
     /* current mode */
@@ -379,12 +379,18 @@ static int push(rs_trip *T, rs_trip_traj *tr, double t, const double *yv, int ev
         tr->cap = cap;
     }
     rs_trip_sample *s = &tr->s[tr->n++];
+    double y[4] = {yv[0], yv[1], yv[2], yv[3]};
+    for (int j = 0; j < 2; j++) /* a locked DOF is exactly at rest (rounding aside) */
+        if (T->locked[j]) {
+            if (T->stop[j] != STOP_MID) y[j] = T->stop[j] == STOP_LOW ? 0.0 : T->p.x_max;
+            y[2 + j] = 0.0;
+        }
     s->t = t;
     s->omega = speed_at(T, t);
-    s->q1 = yv[0];
-    s->q2 = yv[1];
-    s->q1dot = yv[2];
-    s->q2dot = yv[3];
+    s->q1 = y[0];
+    s->q2 = y[1];
+    s->q1dot = y[2];
+    s->q2dot = y[3];
     s->stage = stage_of(T, yv);
     s->event = event;
     return RS_OK;
@@ -426,6 +432,7 @@ void rs_trip_free(rs_trip *T)
     if (T->ls) SUNLinSolFree(T->ls);
     if (T->A) SUNMatDestroy(T->A);
     if (T->y) N_VDestroy(T->y);
+    if (T->yt) N_VDestroy(T->yt);
     if (T->atol) N_VDestroy(T->atol);
     if (T->sun) SUNContext_Free(&T->sun);
     free(T);
@@ -504,7 +511,9 @@ rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
     /* CVODE: Adams (non-stiff: the plunger-spring periods are far above the
      * step), Newton with a dense 4x4 difference-quotient Jacobian */
     if (SUNContext_Create(NULL, &T->sun) != 0) goto nomem;
-    if (!(T->y = N_VNew_Serial(4, T->sun)) || !(T->atol = N_VNew_Serial(4, T->sun))) goto nomem;
+    if (!(T->y = N_VNew_Serial(4, T->sun)) || !(T->yt = N_VNew_Serial(4, T->sun)) ||
+        !(T->atol = N_VNew_Serial(4, T->sun)))
+        goto nomem;
     N_VConst(0.0, T->y);
     {
         double *at = N_VGetArrayPointer(T->atol);
@@ -563,8 +572,7 @@ static int fallback_root(rs_trip *T, double t_prev, double *t, double *yv, int f
         nhit += hit[i];
     }
     if (!nhit) return RS_OK;
-    N_Vector yt = N_VClone(T->y);
-    if (!yt) return RS_ERR_NOMEM;
+    N_Vector yt = T->yt;
     double *yw = N_VGetArrayPointer(yt);
     double lo = t_prev, hi = *t;
     for (int it = 0; it < 100 && hi - lo > 1e-15 * fmax(1.0, fabs(hi)); it++) {
@@ -581,7 +589,6 @@ static int fallback_root(rs_trip *T, double t_prev, double *t, double *yv, int f
         *t = hi;
         memcpy(yv, yw, 4 * sizeof *yv);
     }
-    N_VDestroy(yt);
     for (int i = 0; i < NROOT; i++) fired[i] = hit[i];
     *any = 1;
     return RS_OK;
@@ -644,16 +651,10 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
             goto done;
         }
         /* output samples up to here */
-        N_Vector yt = N_VClone(T->y);
-        if (!yt) {
-            st = RS_ERR_NOMEM;
-            goto done;
-        }
         for (; t_out <= t && traj; t_out += p->dt_out) {
-            if (CVodeGetDky(T->cv, t_out, 0, yt) != CV_SUCCESS) break;
-            if ((st = push(T, traj, t_out, N_VGetArrayPointer(yt), 0)) != RS_OK) break;
+            if (CVodeGetDky(T->cv, t_out, 0, T->yt) != CV_SUCCESS) break;
+            if ((st = push(T, traj, t_out, N_VGetArrayPointer(T->yt), 0)) != RS_OK) break;
         }
-        N_VDestroy(yt);
         if (st != RS_OK) goto done;
         if (!traj)
             while (t_out <= t) t_out += p->dt_out;

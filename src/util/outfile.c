@@ -73,6 +73,10 @@ int rs_outfile_open(rs_outfile *o, const char *path, rs_diag *d)
         o->tmp[0] = '\0';
         return RS_ERR_IO;
     }
+    /* mkstemp makes the file 0600; outputs get the usual 0666 & ~umask */
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
     o->f = fdopen(fd, "w");
     if (!o->f) {
         close(fd);

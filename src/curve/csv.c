@@ -1,0 +1,411 @@
+/* csv.c: spring-curve tables as CSV: atomic writer and strict reader (docs/curves.md 2) */
+/* SPDX-License-Identifier: MIT */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_curve.h"
+
+#define FORMAT_LINE "# rotspring spring curves, format 1 (docs/curves.md)"
+#define N_COLUMNS 5
+
+static const char *const column_name[N_COLUMNS] = {"length_m", "speed_rad_s", "z_in_m", "c_in_N", "c_out_N"};
+
+/* A name goes on one header line: printable, no leading or trailing blank. */
+static int printable_name(const char *s)
+{
+    if (!*s || isspace((unsigned char)s[0]) || isspace((unsigned char)s[strlen(s) - 1])) return 0;
+    for (; *s; s++)
+        if (iscntrl((unsigned char)*s)) return 0;
+    return 1;
+}
+
+int rs_curve_write(const rs_curve *c, const char *path, rs_diag *d)
+{
+    if (!printable_name(c->spring) || (c->model[0] && !printable_name(c->model))) {
+        rs_diag_error(d, path, 0, "spring", "the spring name and model must be printable one-line text");
+        return RS_ERR_IO;
+    }
+    rs_outfile o;
+    if (rs_outfile_open(&o, path, d) != RS_OK) return RS_ERR_IO;
+    FILE *f = o.f;
+    fprintf(f, "%s\n", FORMAT_LINE);
+    fprintf(f, "# spring: %s\n", c->spring);
+    if (c->model[0]) fprintf(f, "# model: %s\n", c->model);
+    if (c->free_length > 0.0) fprintf(f, "# free_length_m: %.17g\n", c->free_length);
+    if (c->installed_length > 0.0) fprintf(f, "# installed_length_m: %.17g\n", c->installed_length);
+    if (c->omega_c > 0.0)
+        fprintf(f, "# critical_speed_rad_s: %.17g\n# (FE critical speed, %.6g rpm: the table stops below it)\n",
+                c->omega_c, c->omega_c / RS_RPM);
+    fprintf(f, "# lengths: %d from %.17g to %.17g m\n", c->n_length, c->length[0], c->length[c->n_length - 1]);
+    fprintf(f, "# speeds: %d from %.17g to %.17g rad/s\n", c->n_speed, c->speed[0], c->speed[c->n_speed - 1]);
+    fprintf(f, "# (%.6g to %.6g rpm)\n", c->speed[0] / RS_RPM, c->speed[c->n_speed - 1] / RS_RPM);
+    fprintf(f, "# positions: %d from %.17g to %.17g m\n", c->n_pos, c->z_in[0], c->z_in[c->n_pos - 1]);
+    fprintf(f, "# rows: length slowest, then speed, z_in fastest; L' = z_out - z_in;\n"
+               "# c_in, c_out: compressive forces on the inward (lower z) and outward seats\n");
+    fprintf(f, "%s\n", RS_CURVE_COLUMNS);
+    for (int i = 0; i < c->n_length; i++)
+        for (int j = 0; j < c->n_speed; j++)
+            for (int k = 0; k < c->n_pos; k++) {
+                size_t p = rs_curve_index(c, i, j, k);
+                fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g\n", c->length[i], c->speed[j], c->z_in[k],
+                        c->c_in[p], c->c_out[p]);
+            }
+    if (ferror(f)) {
+        rs_diag_error(d, path, 0, NULL, "write failed: %s", strerror(errno));
+        rs_outfile_abort(&o);
+        return RS_ERR_IO;
+    }
+    return rs_outfile_commit(&o, d) == RS_OK ? RS_OK : RS_ERR_IO;
+}
+
+/* ---- reader ---------------------------------------------------------------- */
+
+/* A "# NAME: N from MIN to MAX UNIT" grid line. */
+typedef struct grid_axis {
+    int line; /* 0 while absent */
+    int n;
+    double lo, hi;
+} grid_axis;
+
+typedef struct row {
+    double v[N_COLUMNS];
+    int line;
+} row;
+
+typedef struct reader {
+    const char *path;
+    rs_diag *d;
+    int spring_line, model_line;
+    int fl_line, il_line, wc_line;
+    char spring[64], model[128];
+    double free_length, installed_length, omega_c;
+    grid_axis axis[3]; /* lengths, speeds, positions */
+    row *rows;
+    size_t n_rows, cap;
+} reader;
+
+static const char *const axis_key[3] = {"lengths", "speeds", "positions"};
+static const char *const axis_unit[3] = {"m", "rad/s", "m"};
+
+/* Strip a trailing newline / carriage return and trailing blanks. */
+static void chomp(char *s)
+{
+    size_t n = strlen(s);
+    while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r' || s[n - 1] == ' ' || s[n - 1] == '\t')) s[--n] = '\0';
+}
+
+static const char *skip_blank(const char *s)
+{
+    while (*s == ' ' || *s == '\t') s++;
+    return s;
+}
+
+/* A whole-string finite number. */
+static int parse_number(const char *s, double *v)
+{
+    char *end;
+    s = skip_blank(s);
+    if (!*s) return 0;
+    errno = 0;
+    *v = strtod(s, &end);
+    end = (char *)skip_blank(end);
+    return end != s && *end == '\0';
+}
+
+static void header_number(reader *r, int line, const char *key, const char *value, int *seen, double *out)
+{
+    double v;
+    if (*seen) {
+        rs_diag_error(r->d, r->path, line, key, "given twice (first on line %d)", *seen);
+        return;
+    }
+    *seen = line;
+    if (!parse_number(value, &v) || !isfinite(v) || v < 0.0) {
+        rs_diag_error(r->d, r->path, line, key, "expected a finite number >= 0 (got \"%s\")", value);
+        return;
+    }
+    *out = v;
+}
+
+static void header_axis(reader *r, int line, int a, const char *value)
+{
+    grid_axis *g = &r->axis[a];
+    if (g->line) {
+        rs_diag_error(r->d, r->path, line, axis_key[a], "given twice (first on line %d)", g->line);
+        return;
+    }
+    g->line = line;
+    char unit[16] = "";
+    int used = 0, n = 0;
+    double lo = 0.0, hi = 0.0;
+    int got = sscanf(value, "%d from %lf to %lf %15s %n", &n, &lo, &hi, unit, &used);
+    if (got != 4 || value[used] != '\0' || strcmp(unit, axis_unit[a]) != 0 || !isfinite(lo) || !isfinite(hi)) {
+        rs_diag_error(r->d, r->path, line, axis_key[a], "expected \"N from MIN to MAX %s\" (got \"%s\")",
+                      axis_unit[a], value);
+        g->n = 0;
+        return;
+    }
+    if (n < RS_CURVE_MIN_AXIS || n > 100000 || !(hi > lo)) {
+        rs_diag_error(r->d, r->path, line, axis_key[a],
+                      "needs %d to 100000 points and MAX > MIN (got %d from %.17g to %.17g)", RS_CURVE_MIN_AXIS, n,
+                      lo, hi);
+        g->n = 0;
+        return;
+    }
+    g->n = n;
+    g->lo = lo;
+    g->hi = hi;
+}
+
+/* "# key: value" lines of the comment header; other comments are free text. */
+static void header_comment(reader *r, int line, const char *text)
+{
+    const char *s = skip_blank(text);
+    const char *k = s;
+    while (islower((unsigned char)*s) || isdigit((unsigned char)*s) || *s == '_') s++;
+    if (s == k || *s != ':') return; /* free text */
+    char key[32];
+    size_t kl = (size_t)(s - k);
+    if (kl >= sizeof key) return;
+    memcpy(key, k, kl);
+    key[kl] = '\0';
+    const char *value = skip_blank(s + 1);
+    if (!strcmp(key, "spring")) {
+        if (r->spring_line) {
+            rs_diag_error(r->d, r->path, line, key, "given twice (first on line %d)", r->spring_line);
+            return;
+        }
+        r->spring_line = line;
+        if (!*value || strlen(value) >= sizeof r->spring)
+            rs_diag_error(r->d, r->path, line, key, "expected a spring name of 1 to %zu characters",
+                          sizeof r->spring - 1);
+        else
+            snprintf(r->spring, sizeof r->spring, "%s", value);
+    } else if (!strcmp(key, "model")) {
+        r->model_line = line;
+        snprintf(r->model, sizeof r->model, "%.*s", (int)(sizeof r->model - 1), value);
+    } else if (!strcmp(key, "free_length_m")) {
+        header_number(r, line, key, value, &r->fl_line, &r->free_length);
+    } else if (!strcmp(key, "installed_length_m")) {
+        header_number(r, line, key, value, &r->il_line, &r->installed_length);
+    } else if (!strcmp(key, "critical_speed_rad_s")) {
+        header_number(r, line, key, value, &r->wc_line, &r->omega_c);
+    } else {
+        for (int a = 0; a < 3; a++)
+            if (!strcmp(key, axis_key[a])) header_axis(r, line, a, value);
+    }
+    /* other keys are comments: later versions may add some */
+}
+
+/* One data row: exactly 5 comma-separated finite numbers. */
+static int data_row(reader *r, int line, char *text)
+{
+    char *field[N_COLUMNS + 1];
+    int n = 0;
+    for (char *p = text;;) {
+        if (n <= N_COLUMNS) field[n] = p;
+        n++;
+        char *comma = strchr(p, ',');
+        if (!comma) break;
+        *comma = '\0';
+        p = comma + 1;
+    }
+    if (n != N_COLUMNS) {
+        rs_diag_error(r->d, r->path, line, NULL, "expected %d numbers (%s), got %d field%s", N_COLUMNS,
+                      RS_CURVE_COLUMNS, n, n == 1 ? "" : "s");
+        return RS_ERR_INPUT;
+    }
+    row rw = {{0}, line};
+    int bad = 0;
+    for (int c = 0; c < N_COLUMNS; c++) {
+        const char *f = skip_blank(field[c]);
+        if (!*f) {
+            rs_diag_error(r->d, r->path, line, column_name[c], "empty field (expected a number)");
+            bad = 1;
+        } else if (!parse_number(f, &rw.v[c])) {
+            rs_diag_error(r->d, r->path, line, column_name[c], "\"%s\" is not a number", f);
+            bad = 1;
+        } else if (!isfinite(rw.v[c])) {
+            rs_diag_error(r->d, r->path, line, column_name[c], "\"%s\" is not a finite number", f);
+            bad = 1;
+        }
+    }
+    if (bad) return RS_ERR_INPUT;
+    if (r->n_rows == r->cap) {
+        size_t cap = r->cap ? 2 * r->cap : 1024;
+        row *grown = realloc(r->rows, cap * sizeof *grown);
+        if (!grown) return RS_ERR_NOMEM;
+        r->rows = grown;
+        r->cap = cap;
+    }
+    r->rows[r->n_rows++] = rw;
+    return RS_OK;
+}
+
+/* Column c of row index q, for the grid checks. */
+static double cell(const reader *r, size_t q, int c) { return r->rows[q].v[c]; }
+
+/* The rows must be the complete tensor product the header announced, length
+ * slowest and z_in fastest, each axis strictly increasing (lengths > 0,
+ * speeds >= 0), its end points those of the header. */
+static int check_grid(reader *r, rs_curve **out)
+{
+    int nl = r->axis[0].n, ns = r->axis[1].n, np = r->axis[2].n;
+    size_t want = (size_t)nl * (size_t)ns * (size_t)np, have = r->n_rows;
+    size_t stride[3] = {(size_t)ns * (size_t)np, (size_t)np, 1}; /* rows between axis steps */
+    size_t count[3] = {(size_t)nl, (size_t)ns, (size_t)np};
+    int before = r->d->n_errors;
+    if (have < want)
+        rs_diag_error(r->d, r->path, r->rows[have - 1].line, "grid",
+                      "%zu data rows, but the header's grid %d x %d x %d (lengths x speeds x positions) needs "
+                      "%zu: the table is truncated",
+                      have, nl, ns, np, want);
+    else if (have > want)
+        rs_diag_error(r->d, r->path, r->rows[want].line, "grid",
+                      "more data rows than the header's grid %d x %d x %d (lengths x speeds x positions) = %zu",
+                      nl, ns, np, want);
+    /* the axes, from the rows where each value first appears */
+    rs_curve *c = rs_curve_alloc(nl, ns, np);
+    if (!c) return RS_ERR_NOMEM;
+    double *axis[3] = {c->length, c->speed, c->z_in};
+    for (int a = 0; a < 3; a++) {
+        for (size_t t = 0; t < count[a]; t++) {
+            size_t q = t * stride[a];
+            if (q >= have) {
+                axis[a][t] = NAN; /* truncated: reported above */
+                continue;
+            }
+            double v = cell(r, q, a);
+            axis[a][t] = v;
+            if (t == 0 && a == 0 && !(v > 0.0))
+                rs_diag_error(r->d, r->path, r->rows[q].line, column_name[a], "must be positive (got %.17g)", v);
+            if (t == 0 && a == 1 && !(v >= 0.0))
+                rs_diag_error(r->d, r->path, r->rows[q].line, column_name[a], "must not be negative (got %.17g)",
+                              v);
+            if (t > 0 && !(v > axis[a][t - 1]))
+                rs_diag_error(r->d, r->path, r->rows[q].line, "grid",
+                              "%s %.17g after %.17g: the %s must increase strictly (rows: length slowest, "
+                              "z_in fastest)",
+                              column_name[a], v, axis[a][t - 1], axis_key[a]);
+        }
+        /* the header's range, to the last digits %.17g carries */
+        const grid_axis *g = &r->axis[a];
+        double lo = axis[a][0], hi = axis[a][count[a] - 1], tol = 1e-12 * (fabs(g->lo) + fabs(g->hi));
+        if (isfinite(lo) && isfinite(hi) && (fabs(lo - g->lo) > tol || fabs(hi - g->hi) > tol))
+            rs_diag_error(r->d, r->path, g->line, axis_key[a],
+                          "the header says %.17g to %.17g %s, the data run from %.17g to %.17g", g->lo, g->hi,
+                          axis_unit[a], lo, hi);
+    }
+    /* every row at its grid point */
+    for (size_t q = 0; q < have && q < want && !rs_diag_full(r->d); q++) {
+        size_t idx[3] = {q / stride[0], (q / stride[1]) % count[1], q % count[2]};
+        int ok = 1;
+        for (int a = 0; a < 3; a++) ok &= cell(r, q, a) == axis[a][idx[a]] || isnan(axis[a][idx[a]]);
+        if (!ok)
+            rs_diag_error(r->d, r->path, r->rows[q].line, "grid",
+                          "row at (%.17g, %.17g, %.17g), but the %d x %d x %d grid (length slowest, z_in fastest) "
+                          "needs (%.17g, %.17g, %.17g) here",
+                          cell(r, q, 0), cell(r, q, 1), cell(r, q, 2), nl, ns, np, axis[0][idx[0]],
+                          axis[1][idx[1]], axis[2][idx[2]]);
+    }
+    if (r->d->n_errors > before) {
+        rs_curve_free(c);
+        return RS_ERR_INPUT;
+    }
+    for (size_t q = 0; q < want; q++) {
+        c->c_in[q] = cell(r, q, 3); /* row order is the storage order */
+        c->c_out[q] = cell(r, q, 4);
+    }
+    *out = c;
+    return RS_OK;
+}
+
+int rs_curve_read(const char *path, rs_curve **out, rs_diag *d)
+{
+    *out = NULL;
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        rs_diag_error(d, path, 0, NULL, "cannot open the curve table: %s", strerror(errno));
+        return RS_ERR_IO;
+    }
+    reader r;
+    memset(&r, 0, sizeof r);
+    r.path = path;
+    r.d = d;
+    int before = d->n_errors, status = RS_OK;
+    int line = 0, header_line = 0, header_bad = 0;
+    char *buf = NULL;
+    size_t cap = 0;
+    while (status != RS_ERR_NOMEM && !rs_diag_full(d) && getline(&buf, &cap, f) >= 0) {
+        line++;
+        chomp(buf);
+        const char *s = skip_blank(buf);
+        if (!*s) {
+            rs_diag_error(d, path, line, NULL, "empty line");
+        } else if (!header_line && !header_bad && *s == '#') {
+            header_comment(&r, line, s + 1);
+        } else if (*s == '#') {
+            rs_diag_error(d, path, line, NULL, "comment inside the data (comments go before the \"%s\" row)",
+                          RS_CURVE_COLUMNS);
+        } else if (!header_line && !header_bad) {
+            if (!strcmp(s, RS_CURVE_COLUMNS)) {
+                header_line = line;
+            } else {
+                header_bad = line;
+                rs_diag_error(d, path, line, "header", "expected the column header row \"%s\" (got \"%.60s\")",
+                              RS_CURVE_COLUMNS, s);
+                /* a data row where the header belongs: read on, to report more */
+                if (strchr("+-.0123456789", *s)) status = data_row(&r, line, buf);
+            }
+        } else {
+            status = data_row(&r, line, buf);
+        }
+    }
+    int read_failed = ferror(f);
+    free(buf);
+    fclose(f);
+    if (read_failed) {
+        rs_diag_error(d, path, line, NULL, "read failed");
+        free(r.rows);
+        return RS_ERR_IO;
+    }
+    if (status == RS_ERR_NOMEM) {
+        rs_diag_error(d, path, line, NULL, "out of memory after %zu rows", r.n_rows);
+        free(r.rows);
+        return RS_ERR_NOMEM;
+    }
+    if (!header_line && !header_bad)
+        rs_diag_error(d, path, line, "header", "no column header row \"%s\" (end of file)", RS_CURVE_COLUMNS);
+    int at = header_line ? header_line : (header_bad ? header_bad : line);
+    if (!r.spring_line) rs_diag_error(d, path, at, "header", "missing the \"# spring: NAME\" line");
+    for (int a = 0; a < 3; a++)
+        if (!r.axis[a].line)
+            rs_diag_error(d, path, at, "header", "missing the \"# %s: N from MIN to MAX %s\" line", axis_key[a],
+                          axis_unit[a]);
+    if ((header_line || header_bad) && r.n_rows == 0 && d->n_errors == before)
+        rs_diag_error(d, path, line, "grid", "no data rows");
+    rs_curve *c = NULL;
+    if (d->n_errors == before) status = check_grid(&r, &c);
+    else status = RS_ERR_INPUT;
+    free(r.rows);
+    if (status != RS_OK) return status;
+    snprintf(c->spring, sizeof c->spring, "%s", r.spring);
+    snprintf(c->model, sizeof c->model, "%s", r.model);
+    snprintf(c->source, sizeof c->source, "%s", path);
+    c->free_length = r.free_length;
+    c->installed_length = r.installed_length;
+    c->omega_c = r.omega_c;
+    if (c->omega_c > 0.0 && c->speed[c->n_speed - 1] >= c->omega_c) {
+        rs_diag_error(d, path, r.wc_line, "speeds",
+                      "the table reaches %.17g rad/s, at or past the critical speed %.17g rad/s it gives",
+                      c->speed[c->n_speed - 1], c->omega_c);
+        rs_curve_free(c);
+        return RS_ERR_INPUT;
+    }
+    *out = c;
+    return RS_OK;
+}

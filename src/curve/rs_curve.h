@@ -1,0 +1,133 @@
+/* rs_curve.h: FE-corrected spring curves: tables of seat forces over (length, speed, position) and their law */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_CURVE_H
+#define RS_CURVE_H
+
+#include <stddef.h>
+
+#include "rs_model.h"
+#include "rs_trip.h"
+#include "rs_util.h"
+
+/* A spring-curve table (docs/curves.md): for one spring, the FE compressive
+ * seat forces c_in (inward seat, lower z) and c_out (outward seat) on the
+ * tensor-product grid
+ *     installed length L' = z_out - z_in   x   spin speed omega   x   inward-end position z_in.
+ * All SI.  Every axis has at least 2 strictly increasing values; speeds are
+ * >= 0.  Point (i, j, k) is stored at rs_curve_index(c, i, j, k). */
+typedef struct rs_curve {
+    char spring[64];   /* name of the spring the table belongs to */
+    char model[128];   /* FE model that produced it, e.g. "bar, 64 elements, consistent mass" */
+    char source[4096]; /* file it was read from ("" when generated) */
+    int n_length;      /* installed lengths */
+    int n_speed;       /* speeds */
+    int n_pos;         /* inward-end positions */
+    double *length;    /* n_length installed lengths L', increasing [m] */
+    double *speed;     /* n_speed spin speeds, increasing, >= 0 [rad/s] */
+    double *z_in;      /* n_pos inward-end positions, increasing [m] */
+    double *c_in;      /* n_length * n_speed * n_pos forces on the inward seat [N] */
+    double *c_out;     /* same layout: forces on the outward seat [N] */
+    double free_length;      /* L_0 of the spring [m]; 0 when unknown */
+    double installed_length; /* L of the spring as installed [m]; 0 when unknown */
+    double omega_c;          /* FE critical speed [rad/s]; 0 when unknown */
+} rs_curve;
+
+/* Minimum points per axis: 2 (the interpolation is then linear on that axis). */
+#define RS_CURVE_MIN_AXIS 2
+/* Column header row of the CSV format. */
+#define RS_CURVE_COLUMNS "length_m,speed_rad_s,z_in_m,c_in_N,c_out_N"
+
+/* A table with room for the given grid, every number 0 and every name "".
+ * NULL if out of memory or a size is below RS_CURVE_MIN_AXIS.  Free with
+ * rs_curve_free. */
+rs_curve *rs_curve_alloc(int n_length, int n_speed, int n_pos);
+void rs_curve_free(rs_curve *c); /* accepts NULL */
+
+/* Storage index of point (length i, speed j, position k): z_in fastest. */
+static inline size_t rs_curve_index(const rs_curve *c, int i, int j, int k)
+{
+    return ((size_t)i * (size_t)c->n_speed + (size_t)j) * (size_t)c->n_pos + (size_t)k;
+}
+
+/* Check the axes of c (sizes, strictly increasing, finite, lengths > 0,
+ * speeds >= 0) and, with values = 1, that every force is finite.  Messages
+ * name c->source (or "curve") and setting.  RS_OK or RS_ERR_INPUT. */
+int rs_curve_check(const rs_curve *c, int values, rs_diag *d);
+
+/* ---- generation from an FE model -------------------------------------------
+ * FE critical speed of m: the lowest omega at which K - omega^2 G stops being
+ * positive definite on the free dofs (theory 2-3), found by bisection on the
+ * CHOLMOD factorisation (one symbolic analysis, about 40 numeric ones) to
+ * 1e-9 relative.  guess > 0 [rad/s] is a starting bracket (the closed-form
+ * omega_c does).  Writes *omega_c [rad/s]: the smallest speed found not
+ * positive definite.  RS_OK; RS_ERR_PHYSICS when m is not positive definite
+ * at rest (unrestrained); RS_ERR_NUMERIC when no loss is found below 2^40
+ * guess; RS_ERR_NOMEM. */
+int rs_curve_critical_speed(const rs_model *m, double guess, double *omega_c, rs_diag *d);
+
+/* Fill c->c_in and c->c_out from m on the axes already in c (theory 3: per
+ * length, rs_model_set_precompression(m, L_0 - L') and one rs_model_sweep:
+ * one factorisation per speed, the positions as right-hand sides).  The
+ * adjusting seat of the model is the inward seat: c_in = c_adjusting,
+ * c_out = c_striking with z_a = z_in.  m is borrowed and modified during the
+ * call; its precompression is restored on return.  c->free_length and
+ * c->installed_length are taken from m when 0.  progress (may be NULL) gets
+ * (ctx, done, total) over all n_length * n_speed speeds.  RS_OK;
+ * RS_CRITICAL when a speed is at or past the FE critical speed (no row is
+ * kept: stop the speed range below it); RS_ERR_INPUT for bad axes;
+ * RS_ERR_NUMERIC for a non-finite force; failures of the sweep. */
+int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *ctx, rs_diag *d);
+
+/* ---- CSV I/O (docs/curves.md) ----------------------------------------------
+ * Write c to path through a temporary file renamed on success: '#' comment
+ * header (format, spring, model, L_0, L, FE critical speed, grid sizes and
+ * ranges), the RS_CURVE_COLUMNS row, then one row per point with %.17g
+ * numbers, length slowest, z_in fastest.  RS_OK or RS_ERR_IO. */
+int rs_curve_write(const rs_curve *c, const char *path, rs_diag *d);
+
+/* Read a table written by rs_curve_write (or by hand in the same format).
+ * Strict: every malformed line is reported as "path:LINE: error: ..." (up to
+ * RS_DIAG_ERROR_LIMIT of them): a row that is not 5 comma-separated finite
+ * numbers, a missing or wrong column header row, missing or malformed
+ * "# spring:", "# lengths:", "# speeds:", "# positions:" header lines, a grid
+ * that is not the complete tensor product the header announces, in order,
+ * with strictly increasing axes.  On success *out is a new table (free with
+ * rs_curve_free) whose source is path.  RS_OK, RS_ERR_INPUT (bad content),
+ * RS_ERR_IO (cannot open or read) or RS_ERR_NOMEM; *out is NULL on failure. */
+int rs_curve_read(const char *path, rs_curve **out, rs_diag *d);
+
+/* ---- interpolation and the spring law --------------------------------------
+ * Forces at installed length L' [m], speed omega [rad/s], inward-end position
+ * z_in [m] by tensor-product cubic Hermite interpolation (docs/curves.md 3):
+ * on each axis the node slopes are those of the parabola through the node and
+ * its two neighbours (one-sided at the ends; linear with 2 points), so the
+ * interpolant is C1, reproduces quadratics per axis exactly (hence the exactly
+ * affine dependence of the linear FE on L' and z_in), and is third order.  The
+ * speed axis is interpolated in s = omega^2, in which the forces are analytic
+ * (theory 2: A, B are series in phi^2).  No extrapolation: a query outside
+ * [min, max] on any axis (or NaN) returns RS_ERR_PHYSICS with the forces
+ * untouched.  Otherwise RS_OK, or RS_LIFTOFF with the forces written when
+ * either is negative.  Pure; no allocation. */
+int rs_curve_eval(const rs_curve *c, double length, double omega, double z_in, double *c_in,
+                  double *c_out);
+
+/* rs_spring_law_fn for a table: ctx is a const rs_curve *; L' = z_out - z_in. */
+int rs_curve_forces(const void *ctx, double z_in, double z_out, double omega, double *c_in,
+                    double *c_out);
+
+/* The law of a table; borrows c, which must outlive the law.  Its omega_c is
+ * the table's top speed (the highest speed the law answers; the trip solver
+ * stays below omega_c), not the FE critical speed, which is c->omega_c. */
+rs_spring_law rs_curve_law(const rs_curve *c);
+
+/* The table's range in words, for messages, e.g. "L' 28.1 .. 34.2 mm,
+ * omega 0 .. 620 rad/s (0 .. 5921 rpm), z_in 19.8 .. 24.4 mm".  Returns buf. */
+const char *rs_curve_describe(const rs_curve *c, char *buf, size_t len);
+
+/* Why a law query is refused: RS_OK (buf "") when (z_in, z_out, omega) lies in
+ * the table; RS_ERR_PHYSICS with e.g. "omega = 700 rad/s is above the table's
+ * 620 rad/s" in buf otherwise.  Returns the status. */
+int rs_curve_explain(const rs_curve *c, double z_in, double z_out, double omega, char *buf,
+                     size_t len);
+
+#endif /* RS_CURVE_H */
