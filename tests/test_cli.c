@@ -88,15 +88,17 @@ START_TEST(verify_writes_csv_columns)
     ck_assert(fgets(line, sizeof line, f));
     ck_assert_ptr_nonnull(strstr(line, "model,speed_rpm,z_a_m,z_h_m,fe_adjusting_N,fe_striking_N,"
                                        "closed_adjusting_N,closed_striking_N"));
-    int rows = 0, chain = 0;
+    int rows = 0, chain = 0, helix = 0;
     while (fgets(line, sizeof line, f)) {
         rows++;
         chain += strncmp(line, "chain,", 6) == 0;
+        helix += strncmp(line, "helix,", 6) == 0;
         ck_assert_msg(!strstr(line, "nan") && !strstr(line, "inf"), "non-finite value: %s", line);
     }
     fclose(f);
-    ck_assert_int_eq(rows, 2 * 13 * 3);
+    ck_assert_int_eq(rows, 3 * 13 * 3);
     ck_assert_int_eq(chain, 13 * 3);
+    ck_assert_int_eq(helix, 13 * 3);
 }
 END_TEST
 

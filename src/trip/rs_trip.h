@@ -222,7 +222,9 @@ typedef struct rs_trip_result {
     int status;                         /* RS_OK (tripped), RS_NO_TRIP, RS_CRITICAL, or a failure */
     double t_trip, omega_trip;          /* q1 = H reached [s], [rad/s] */
     int stage_reached[RS_STAGE_COUNT];  /* 1 when the stage was entered */
-    double t_stage[RS_STAGE_COUNT];     /* first entry [s] (0 when not reached) */
+    double t_stage[RS_STAGE_COUNT];     /* its latest entry [s] (0 when not reached): the
+                                           first one unless the plungers fell back, e.g.
+                                           after an impact bounce */
     double omega_stage[RS_STAGE_COUNT]; /* the speed then [rad/s] */
     int inner_lifted, inner_topped, outer_lifted; /* these events happened */
     double t_inner_lift, omega_inner_lift; /* q2 first leaves 0 [s], [rad/s] */

@@ -51,7 +51,7 @@ struct rs_trip {
     int locked[2];      /* DOF held by its stop or by static friction */
     int stop[2];        /* STOP_* of a locked DOF */
     int dir[2];         /* +1 / -1 sliding direction of a free DOF */
-    int thr_done[2];    /* stage thresholds passed */
+    int thr_above[2];   /* q at or above its stage threshold */
     /* scales */
     double xs[2];       /* travels H, x_max [m] */
     double vs;          /* velocity scale [m/s] */
@@ -137,8 +137,11 @@ static int eval_roots(rs_trip *T, double t, const double *yv, double *g)
         lock_margins(T, TRIP_Q1, &f, lam, &g[G_L1A], &g[G_L1B]);
     }
     g[G_TRIP] = T->p.stroke - yv[0];
-    if (!T->thr_done[TRIP_Q2]) g[G_THR2] = T->eps[TRIP_Q2] - yv[1];
-    if (!T->thr_done[TRIP_Q1]) g[G_THR1] = T->eps[TRIP_Q1] - yv[0];
+    /* thresholds watch both ways: the stage time is the last entry */
+    for (int j = 0; j < 2; j++) {
+        double x = yv[j] - T->eps[j];
+        g[j == TRIP_Q2 ? G_THR2 : G_THR1] = T->thr_above[j] ? x : -x;
+    }
     return RS_OK;
 }
 
@@ -357,9 +360,9 @@ static int stage_of(const rs_trip *T, const double *yv)
     return RS_STAGE_ONSET;
 }
 
+/* the latest entry counts: after a bounce back, the one that led on */
 static void enter_stage(rs_trip *T, rs_trip_result *r, int stage, double t)
 {
-    if (r->stage_reached[stage]) return;
     r->stage_reached[stage] = 1;
     r->t_stage[stage] = t;
     r->omega_stage[stage] = speed_at(T, t);
@@ -420,7 +423,8 @@ static void track(rs_trip *T, rs_trip_result *r, const int was_seated[2], const 
                       : yv[1] == T->p.x_max ? RS_SEQ_INNER_FIRST
                                              : RS_SEQ_OUTER_DURING_INNER;
     }
-    if (!(seated1 && seated2)) enter_stage(T, r, RS_STAGE_ONSET, t);
+    if (was_seated[TRIP_Q1] && was_seated[TRIP_Q2] && !(seated1 && seated2))
+        enter_stage(T, r, RS_STAGE_ONSET, t);
 }
 
 /* ---- object ------------------------------------------------------------------ */
@@ -620,7 +624,7 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
     T->locked[0] = T->locked[1] = 1;
     T->stop[0] = T->stop[1] = STOP_LOW;
     T->dir[0] = T->dir[1] = 0;
-    T->thr_done[0] = T->thr_done[1] = 0;
+    T->thr_above[0] = T->thr_above[1] = 0;
     T->liftoff_warned = 0;
     T->cv_msg[0] = '\0';
     enter_stage(T, r, RS_STAGE_REST, 0.0);
@@ -664,14 +668,18 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
         if (any) {
             ev = 0;
             if (fired[G_THR2]) {
-                T->thr_done[TRIP_Q2] = 1;
-                if (yv[0] < T->eps[TRIP_Q1]) enter_stage(T, r, RS_STAGE_INNER, t);
-                ev |= RS_TRIP_EV_STAGE;
+                T->thr_above[TRIP_Q2] = !T->thr_above[TRIP_Q2];
+                if (T->thr_above[TRIP_Q2] && yv[0] < T->eps[TRIP_Q1]) {
+                    enter_stage(T, r, RS_STAGE_INNER, t);
+                    ev |= RS_TRIP_EV_STAGE;
+                }
             }
             if (fired[G_THR1]) {
-                T->thr_done[TRIP_Q1] = 1;
-                enter_stage(T, r, RS_STAGE_BOTH, t);
-                ev |= RS_TRIP_EV_STAGE;
+                T->thr_above[TRIP_Q1] = !T->thr_above[TRIP_Q1];
+                if (T->thr_above[TRIP_Q1]) {
+                    enter_stage(T, r, RS_STAGE_BOTH, t);
+                    ev |= RS_TRIP_EV_STAGE;
+                }
             }
             if (fired[G_TRIP]) {
                 yv[0] = p->stroke;
