@@ -12,15 +12,22 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RS_WERROR   "Treat compiler warnings as errors (CI)" OFF)
 option(RS_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(RS_FUZZ     "Build the libFuzzer harnesses in tests/fuzz (needs clang; implies sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(RS_WERROR)
   add_compile_options(-Werror)
 endif()
-if(RS_SANITIZE)
+if(RS_SANITIZE OR RS_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(RS_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RS_FUZZ needs clang: configure with CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # ---- third-party libraries ----------------------------------------------------
