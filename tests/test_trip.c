@@ -11,7 +11,7 @@
 #include "rs_util.h"
 
 /* ---- the design case -----------------------------------------------------------
- * Springs as docs/trip.md section 6: inner d 1.6 mm, D 12 mm, 8 + 2x1 coils,
+ * Springs as docs/trip.md section 8: inner d 1.6 mm, D 12 mm, 8 + 2x1 coils,
  * L0 40 mm installed at 34 mm; outer d 2.5 mm, D 22 mm, 6 + 2x1 coils, L0 50
  * mm at 42 mm; steel.  Inner plunger 45 g; r_0 = 4.08 mm puts its onset at
  * 3300 rpm (110 % of 3000 rpm) with its spring seated from z = 6 to 40 mm; the

@@ -265,8 +265,20 @@ int rs_cfg_values(rs_reader *r, const config_setting_t *parent, const char *pare
         *n_out = steps;
         return RS_OK;
     }
+    if (type == CONFIG_TYPE_INT || type == CONFIG_TYPE_INT64 || type == CONFIG_TYPE_FLOAT ||
+        type == CONFIG_TYPE_STRING) { /* one value */
+        *out = malloc(sizeof **out);
+        if (!*out) return RS_ERR_NOMEM;
+        if (rs_cfg_quantity_elem(r, s, path, dim, *out) != RS_OK) {
+            free(*out);
+            *out = NULL;
+            return RS_ERR_INPUT;
+        }
+        *n_out = 1;
+        return RS_OK;
+    }
     if (type != CONFIG_TYPE_ARRAY && type != CONFIG_TYPE_LIST) {
-        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected a list [\"...\", ...]%s",
+        rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected a value, a list [\"...\", ...]%s",
                       allow_range ? " or a group { from = ...; to = ...; steps = N; }" : "");
         return RS_ERR_INPUT;
     }

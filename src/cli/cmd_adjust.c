@@ -179,7 +179,7 @@ int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
         snprintf(xlabel, sizeof xlabel, "adjusting bushing [turns of %g mm pitch, + = plungers outward]",
                  tc.thread_pitch * 1e3);
         rs_xy_chart chart = {"Adjustment chart: trip speed against bushing setting", xlabel, "trip speed [rpm]",
-                             NULL, "top right", 1, s, solved ? 1 : 0, annp};
+                             NULL, "top right", 1, s, solved ? 1 : 0, annp, 0, 0};
         status = rs_plot_xy(a.plot, &chart, d);
         if (status == RS_OK) printf("Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }

@@ -153,7 +153,7 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
         rs_xy_series s[3] = {{"time-domain simulation", n, x, yd, NULL, 0},
                              {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0},
                              {"inner plunger onset {/Symbol w}_2", n, x, yo, "lines lw 1.5 dt 3 lc rgb \"#555555\"", 0}};
-        rs_xy_chart chart = {title, xlabel, "speed [rpm]", NULL, "top left", 3, s, 0, NULL};
+        rs_xy_chart chart = {title, xlabel, "speed [rpm]", NULL, "top left", 3, s, 0, NULL, 0, 0};
         status = rs_plot_xy(a.plot, &chart, d);
         if (status == RS_OK) printf("Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }

@@ -79,7 +79,7 @@ typedef struct row {
 typedef struct reader {
     const char *path;
     rs_diag *d;
-    int spring_line, model_line;
+    int spring_line;
     int fl_line, il_line, wc_line;
     char spring[64], model[128];
     double free_length, installed_length, omega_c;
@@ -186,7 +186,6 @@ static void header_comment(reader *r, int line, const char *text)
         else
             snprintf(r->spring, sizeof r->spring, "%s", value);
     } else if (!strcmp(key, "model")) {
-        r->model_line = line;
         snprintf(r->model, sizeof r->model, "%.*s", (int)(sizeof r->model - 1), value);
     } else if (!strcmp(key, "free_length_m")) {
         header_number(r, line, key, value, &r->fl_line, &r->free_length);
@@ -399,10 +398,11 @@ int rs_curve_read(const char *path, rs_curve **out, rs_diag *d)
     c->free_length = r.free_length;
     c->installed_length = r.installed_length;
     c->omega_c = r.omega_c;
-    if (c->omega_c > 0.0 && c->speed[c->n_speed - 1] >= c->omega_c) {
-        rs_diag_error(d, path, r.wc_line, "speeds",
-                      "the table reaches %.17g rad/s, at or past the critical speed %.17g rad/s it gives",
-                      c->speed[c->n_speed - 1], c->omega_c);
+    if (c->omega_c > 0.0 && !(c->speed[c->n_speed - 1] < c->omega_c))
+        rs_diag_error(d, path, r.wc_line, "critical_speed_rad_s",
+                      "%.17g rad/s, but the speeds reach %.17g rad/s: a table ends below its critical speed",
+                      c->omega_c, c->speed[c->n_speed - 1]);
+    if (d->n_errors > before || rs_curve_check(c, 1, d) != RS_OK) {
         rs_curve_free(c);
         return RS_ERR_INPUT;
     }

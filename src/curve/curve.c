@@ -73,6 +73,12 @@ int rs_curve_check(const rs_curve *c, int values, rs_diag *d)
     int st = check_axis(c, "lengths", c->length, c->n_length, 0.0, 1, "m", d);
     if (st == RS_OK) st = check_axis(c, "speeds", c->speed, c->n_speed, 0.0, 0, "rad/s", d);
     if (st == RS_OK) st = check_axis(c, "positions", c->z_in, c->n_pos, -INFINITY, 1, "m", d);
+    if (st == RS_OK && c->omega_c > 0.0 && !(c->speed[c->n_speed - 1] < c->omega_c)) {
+        rs_diag_error(d, c->source[0] ? c->source : "curve", 0, "speeds",
+                      "the table reaches %.9g rad/s, at or past its critical speed %.9g rad/s", c->speed[c->n_speed - 1],
+                      c->omega_c);
+        st = RS_ERR_INPUT;
+    }
     if (st != RS_OK || !values) return st;
     size_t n = (size_t)c->n_length * (size_t)c->n_speed * (size_t)c->n_pos;
     for (size_t p = 0; p < n; p++)

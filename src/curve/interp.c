@@ -87,6 +87,18 @@ int rs_curve_eval(const rs_curve *c, double length, double omega, double z_in, d
      * s_j increases strictly with omega_j >= 0 */
     weights(c->speed, c->n_speed, 1, omega * omega, &ws);
     weights(c->z_in, c->n_pos, 0, z_in, &wz);
+    if (c->omega_c > 0.0) {
+        /* interpolate g = (1 - s/s_c) F, F = g / (1 - s/s_c): the forces have a
+         * simple pole at the critical speed (theory 2: sin(phi), tan(phi) -> 0 at
+         * phi = pi; the FE's at its own omega_c), which g no longer has.  The
+         * table stops below omega_c, so both factors are positive; at a node the
+         * two factors are the same number and the node value comes back exactly. */
+        double sc = c->omega_c * c->omega_c, q = 1.0 - omega * omega / sc;
+        for (int b = 0; b < ws.n; b++) {
+            double wj = c->speed[ws.first + b];
+            ws.w[b] *= (1.0 - wj * wj / sc) / q;
+        }
+    }
     double fin = 0.0, fout = 0.0;
     for (int a = 0; a < wl.n; a++)
         for (int b = 0; b < ws.n; b++) {

@@ -104,7 +104,9 @@ int rs_curve_read(const char *path, rs_curve **out, rs_diag *d);
  * interpolant is C1, reproduces quadratics per axis exactly (hence the exactly
  * affine dependence of the linear FE on L' and z_in), and is third order.  The
  * speed axis is interpolated in s = omega^2, in which the forces are analytic
- * (theory 2: A, B are series in phi^2).  No extrapolation: a query outside
+ * (theory 2: A, B are series in phi^2), and, when c->omega_c > 0, with the
+ * simple pole at the critical speed taken out: (1 - s/s_c) F is interpolated
+ * and divided by (1 - s/s_c) again (s_c = omega_c^2).  No extrapolation: a query outside
  * [min, max] on any axis (or NaN) returns RS_ERR_PHYSICS with the forces
  * untouched.  Otherwise RS_OK, or RS_LIFTOFF with the forces written when
  * either is negative.  Pure; no allocation. */

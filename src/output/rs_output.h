@@ -58,6 +58,7 @@ typedef struct rs_xy_chart {
     const rs_xy_series *series;
     int n_annotations;                             /* extra gnuplot lines (labels, arrows) */
     const char *const *annotations;
+    double xmin, xmax;                             /* x range; both 0 = automatic */
 } rs_xy_chart;
 
 /* Write PATH.dat, PATH.gp and the figure.  RS_OK, RS_ERR_USAGE, RS_ERR_IO. */

@@ -59,6 +59,7 @@ int rs_plot_xy(const char *path, const rs_xy_chart *chart, rs_diag *d)
     if (chart->y2label) fprintf(f, "set y2label \"%s\"\nset y2tics\nset ytics nomirror\n", chart->y2label);
     fprintf(f, "set grid lc rgb \"#dddddd\"\nset mxtics 2\nset mytics 2\nset border lw 1.2\n");
     fprintf(f, "set key %s box lc rgb \"#bbbbbb\" spacing 1.2\n", chart->key ? chart->key : "top left");
+    if (chart->xmax > chart->xmin) fprintf(f, "set xrange [%.10g:%.10g]\n", chart->xmin, chart->xmax);
     for (int s = 0; s < chart->n_annotations && s < 8; s++) fprintf(f, "%s\n", chart->annotations[s]);
     fprintf(f, "plot \\\n");
     for (int s = 0; s < chart->n_series; s++) {

@@ -65,4 +65,16 @@ void rs_solver_stats(const rs_solver *s, int *n, int *n_free, size_t *nnz_a, siz
 size_t rs_solver_peak_memory(const rs_solver *s);
 void rs_solver_free(rs_solver *s); /* accepts NULL */
 
+/* ---- Newton tangents (src/solve/update.c) ---- */
+/* Replace the stiffness K by new values on the same dofs, keeping the
+ * ordering and the symbolic analysis (one analysis serves every Newton
+ * iteration).  Every entry of K's free block must lie in the pattern the
+ * solver was allocated with (give the first K with all entries of each
+ * element block, zeros included, so that later tangents fit); G and the
+ * fixed dofs are unchanged.  Borrows K during the call.  Call
+ * rs_solver_factorize afterwards.  RS_OK; RS_ERR_NUMERIC (message in the
+ * solver's diag: wrong size, or an entry outside the pattern; the solver
+ * keeps its old values) or RS_ERR_NOMEM. */
+int rs_solver_set_stiffness(rs_solver *s, const rs_triplet *K);
+
 #endif /* RS_SOLVE_H */

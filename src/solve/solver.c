@@ -8,24 +8,7 @@
 
 #include "rs_solve.h"
 
-struct rs_solver {
-    rs_diag *diag;
-    int n;             /* all dofs */
-    int n_free;        /* unconstrained dofs */
-    int n_fixed;
-    int *fixed;        /* n_fixed global dofs */
-    int *free_of;      /* n: free index of a global dof, -1 if fixed */
-    int *global_of;    /* n_free: global dof of a free index */
-    cholmod_common c;
-    int started;       /* cholmod_start called */
-    cholmod_sparse *k_full, *g_full; /* symmetric, upper, all dofs */
-    cholmod_sparse *a;               /* K_ff - omega^2 G_ff, upper */
-    double *kx, *gx;                 /* K_ff and G_ff values on a's pattern */
-    cholmod_factor *l;
-    double omega;                    /* speed of the current factorisation [rad/s] */
-    int factorised;
-    int failed_dof;
-};
+#include "solve_impl.h"
 
 /* Triplets -> CHOLMOD symmetric (upper) sparse matrix, optionally only the
  * entries whose row and column are both free, renumbered. */

@@ -9,7 +9,7 @@
 #define V_RTOL 1e-10 /* outer integral of v(x) */
 
 /* One travel: a body of mass m moving x in [0, X] under the net force F(x)
- * at the fixed speed omega (docs/trip.md eq. T10-T12). */
+ * at the fixed speed omega (docs/trip.md section 6). */
 typedef struct travel {
     const rs_trip_params *p;
     int inner;       /* 1: inner plunger over x_max (F_2); 0: the pair over H (F_1) */

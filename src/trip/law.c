@@ -66,6 +66,14 @@ static int law_eval(const rs_spring_law *law, double z_in, double z_out, double 
     return st;
 }
 
+double trip_critical_speed(const rs_trip_params *p)
+{
+    double wc = 0.0;
+    if (p->spring_2.omega_c > 0.0) wc = p->spring_2.omega_c;
+    if (p->spring_1.omega_c > 0.0 && (wc == 0.0 || p->spring_1.omega_c < wc)) wc = p->spring_1.omega_c;
+    return wc;
+}
+
 int trip_eval_forces(const rs_trip_params *p, double omega, double beta, double q1, double q2,
                      double v1, double v2, trip_forces *f)
 {

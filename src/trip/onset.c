@@ -27,15 +27,6 @@ static int onset_fn(double omega, void *vctx, double *g)
     return trip_onset_balance(c->p, c->kind, c->q1, c->q2, omega, g, &c->centrifugal, &c->liftoff);
 }
 
-/* Lowest speed the system can be evaluated at: both springs below critical. */
-static double critical_speed(const rs_trip_params *p)
-{
-    double wc = 0.0;
-    if (p->spring_2.omega_c > 0.0) wc = p->spring_2.omega_c;
-    if (p->spring_1.omega_c > 0.0 && (wc == 0.0 || p->spring_1.omega_c < wc)) wc = p->spring_1.omega_c;
-    return wc;
-}
-
 /* The paper's fixed-point iteration (section 5.1): the balance is
  * C w^2 = R(w) with C w^2 the centrifugal part; w_{n+1} = sqrt(R(w_n)/C)
  * from w_0 = 0 (the spring at rest), until |w_{n+1} - w_n| < RS_TRIP_FP_TOL. */
@@ -84,7 +75,7 @@ static int solve_onset(const rs_trip_params *p, trip_onset_kind kind, double q1,
                        rs_trip_onset *o)
 {
     onset_ctx c = {p, kind, q1, q2, 0.0, 0};
-    double wc = critical_speed(p);
+    double wc = trip_critical_speed(p);
     double g0, g;
     memset(o, 0, sizeof *o);
     int st = onset_fn(0.0, &c, &g0);
@@ -147,7 +138,7 @@ static const char *onset_why(int status)
 
 static void report(rs_diag *d, const char *what, const rs_trip_onset *o, const rs_trip_params *p)
 {
-    double wc = critical_speed(p);
+    double wc = trip_critical_speed(p);
     if (o->status == RS_CRITICAL)
         rs_diag_error(d, NULL, 0, "trip", "%s: %s (%.6g rpm)", what, onset_why(o->status), RPM(wc));
     else

@@ -81,9 +81,9 @@ typedef struct rs_trip_params {
     double beta;            /* angular acceleration, >= 0 [rad/s^2] */
     /* run control (0 selects the default) */
     double omega_end;       /* stop without trip at this speed [rad/s]; default 2 x the
-                               highest static onset found */
-    double t_end;           /* time horizon [s]; default (omega_end - omega_0)/beta;
-                               required when beta = 0 */
+                               highest of the inner, pair-seated and pair-top onsets */
+    double t_end;           /* time horizon [s]; default (omega_end - omega_0)/beta, the
+                               earlier of the two when both apply; required when beta = 0 */
     double dt_out;          /* trajectory output step [s]; default horizon / 1000 */
     int record_steps;       /* 1: also record every internal step while a plunger moves
                                (default 1; -1 turns it off) */
@@ -139,7 +139,7 @@ typedef struct rs_trip_static {
     rs_trip_onset inner_top;   /* inner's equilibrium reaches the top: F_2(x_max) = 0 */
     rs_trip_onset pair_stroke; /* pair's equilibrium reaches q1 = H (inner at the top, or
                                   seated for RS_SEQ_BOTH_AT_ONCE) */
-    double f_2;                /* inner friction at rest at omega_2: mu_2 m_h2 beta r_0 [N] */
+    double f_2;                /* inner Euler-force friction at rest: mu_2 m_h2 beta r_0 [N] */
     double f_1;                /* outer friction at rest: mu_1 (m_h1 d_1 + m_h2 r_0) beta [N] */
     double k2_eff;             /* d S_2,in / d q2 at omega_2 (spin-softened rate) [N/m] */
     int inner_snaps;           /* m_h2 omega_2^2 > k2_eff: the inner keeps accelerating */
@@ -195,7 +195,7 @@ const char *rs_trip_stage_name(rs_trip_stage s);
 #define RS_TRIP_EV_START 1   /* first sample */
 #define RS_TRIP_EV_MODE 2    /* stick/slip or lift-off change */
 #define RS_TRIP_EV_IMPACT 4  /* a contact closed (restitution 0) */
-#define RS_TRIP_EV_STAGE 8   /* a stage threshold was crossed */
+#define RS_TRIP_EV_STAGE 8   /* a stage was entered (threshold crossed upward) */
 #define RS_TRIP_EV_TRIP 16   /* q1 reached H */
 #define RS_TRIP_EV_END 32    /* horizon or guard reached */
 
@@ -242,8 +242,10 @@ typedef struct rs_trip rs_trip;
 
 /* Check p (rs_trip_check), solve the statics, fill the defaults and create
  * the CVODE workspace.  Copies p; borrows the spring laws' contexts and d,
- * which must outlive the object.  NULL + message on failure.  Free with
- * rs_trip_free. */
+ * which must outlive the object.  NULL + message on failure (bad input, no
+ * memory, or omega_end = 0 with no onset to derive it from).  A failed onset
+ * is reported in d but does not fail the allocation: see
+ * rs_trip_get_static(t)->status.  Free with rs_trip_free. */
 rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d);
 void rs_trip_free(rs_trip *t); /* accepts NULL */
 /* The parameters with defaults filled, and the statics, owned by t. */

@@ -445,14 +445,6 @@ void rs_trip_free(rs_trip *T)
 const rs_trip_params *rs_trip_get_params(const rs_trip *T) { return &T->p; }
 const rs_trip_static *rs_trip_get_static(const rs_trip *T) { return &T->st; }
 
-static double critical_min(const rs_trip_params *p)
-{
-    double wc = 0.0;
-    if (p->spring_2.omega_c > 0.0) wc = p->spring_2.omega_c;
-    if (p->spring_1.omega_c > 0.0 && (wc == 0.0 || p->spring_1.omega_c < wc)) wc = p->spring_1.omega_c;
-    return wc;
-}
-
 rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
 {
     if (rs_trip_check(p, d) != RS_OK) return NULL;
@@ -492,7 +484,7 @@ rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
     if (q->creep_fraction == 0.0) q->creep_fraction = 0.01;
 
     T->t_stop = q->t_end;
-    double wc = critical_min(q);
+    double wc = trip_critical_speed(q);
     if (wc > 0.0 && q->beta > 0.0) {
         double t_c = (wc * (1.0 - 1e-9) - q->omega_0) / q->beta;
         if (t_c < T->t_stop) {
@@ -612,7 +604,7 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
     double t = 0.0, t_prev = 0.0, t_out = p->dt_out, wall0 = wall_seconds();
     int st, ev = RS_TRIP_EV_START;
     result_reset(r);
-    double wc = critical_min(p);
+    double wc = trip_critical_speed(p);
     if (wc > 0.0 && p->omega_0 >= wc) {
         rs_diag_error(T->d, NULL, 0, "trip.spindle.start_speed",
                       "%.6g rpm is at or past a spring's critical speed %.6g rpm",

@@ -24,6 +24,9 @@ typedef struct trip_forces {
     int liftoff;      /* 1 when a spring end force was negative and clamped */
 } trip_forces;
 
+/* The lower of the two springs' critical speeds [rad/s]; 0 when neither has one. */
+double trip_critical_speed(const rs_trip_params *p);
+
 /* omega [rad/s], beta [rad/s^2], positions [m], velocities [m/s].
  * Returns RS_OK (also after clamping a lift-off: see f->liftoff) or the
  * spring law's failure (RS_CRITICAL, RS_ERR_PHYSICS, ...). */
