@@ -368,7 +368,7 @@ START_TEST(interpolation_is_c1)
         for (int node = 1; node < n[a] - 1; node++) {
             double p[3] = {0.0227, 123.0, 0.0031};
             p[a] = axis[a][node];
-            double h = 1e-6 * range[a], dq[2][2];
+            double h = RS_C1_H * range[a], dq[2][2];
             quotients(c, a, p[0], p[1], p[2], h, dq);
             /* the slope of the data across the neighbouring cells, for scale */
             double fl, fr, tmp;

@@ -39,8 +39,21 @@ static int apply_override(rs_reader *r, config_t *cfg, const rs_case_override *o
 {
     config_setting_t *s = config_lookup(cfg, ov->key);
     if (!s) {
-        rs_diag_error(r->diag, r->path, 0, ov->key, "--set: no such setting in the case");
-        return RS_ERR_INPUT;
+        /* an optional setting the case leaves out (springs.[0].rate): add it to
+         * its group; validation then rejects names that are not settings */
+        char parent_path[256];
+        const char *dot = strrchr(ov->key, '.');
+        snprintf(parent_path, sizeof parent_path, "%.*s", dot ? (int)(dot - ov->key) : 0, ov->key);
+        config_setting_t *g = dot ? config_lookup(cfg, parent_path) : config_root_setting(cfg);
+        if (!g || config_setting_type(g) != CONFIG_TYPE_GROUP || !dot[1]) {
+            rs_diag_error(r->diag, r->path, 0, ov->key, "--set: no such setting or group in the case");
+            return RS_ERR_INPUT;
+        }
+        s = config_setting_add(g, dot + 1, CONFIG_TYPE_FLOAT);
+        if (!s) {
+            rs_diag_error(r->diag, r->path, 0, ov->key, "--set: not a valid setting name");
+            return RS_ERR_INPUT;
+        }
     }
     int type = config_setting_type(s);
     if (type == CONFIG_TYPE_GROUP || type == CONFIG_TYPE_LIST || type == CONFIG_TYPE_BOOL) {

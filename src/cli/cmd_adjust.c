@@ -58,7 +58,7 @@ static void apply_turns(const rs_trip_case *base, double turns, rs_trip_case *tc
 }
 
 /* Trip speed [rad/s] at a bushing setting; NAN when it does not trip. */
-static int trip_at(const rs_trip_case *base, int method, double turns, double *omega, rs_diag *d)
+static int trip_at(const rs_trip_case *base, int method, double turns, double *omega, int *early, rs_diag *d)
 {
     rs_trip_case tc;
     apply_turns(base, turns, &tc);
@@ -68,6 +68,7 @@ static int trip_at(const rs_trip_case *base, int method, double turns, double *o
     *omega = NAN;
     int status = rs_cli_trip_point(&tc, method, &st, &e, &r, NULL, d);
     if (status != RS_OK) return status;
+    if (early) *early = st.inner.status == RS_OK && st.inner.omega <= tc.params.omega_0;
     if (method & RS_METHOD_DYNAMIC)
         *omega = r.status == RS_OK ? r.omega_trip : NAN;
     else
@@ -81,7 +82,7 @@ static int solve_target(const rs_trip_case *tc, int method, double lo, double fl
 {
     for (int it = 0; it < 60 && hi - lo > 1e-9 * (1 + fabs(lo)); it++) {
         double mid = 0.5 * (lo + hi), w;
-        int status = trip_at(tc, method, mid, &w, d);
+        int status = trip_at(tc, method, mid, &w, NULL, d);
         if (status != RS_OK) return status;
         if (!isfinite(w)) return RS_ERR_NUMERIC;
         if ((w - target > 0) == (flo > 0)) {
@@ -92,7 +93,7 @@ static int solve_target(const rs_trip_case *tc, int method, double lo, double fl
         }
     }
     *turns = 0.5 * (lo + hi);
-    return trip_at(tc, method, *turns, omega, d);
+    return trip_at(tc, method, *turns, omega, NULL, d);
 }
 
 int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
@@ -126,11 +127,13 @@ int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
                "turns", "shift mm", "trip rpm");
     for (int i = 0; i < n && status == RS_OK; i++) {
         double w;
+        int early = 0;
         x[i] = tc.turns[i];
-        status = trip_at(&tc, a.method, x[i], &w, d);
+        status = trip_at(&tc, a.method, x[i], &w, &early, d);
         y[i] = w / RS_RPM;
-        if (status == RS_OK) printf("  %10.4f %12.4f %14.4f%s\n", x[i], x[i] * tc.thread_pitch * 1e3, y[i],
-                                    isfinite(w) ? "" : "  (no trip)");
+        if (status == RS_OK)
+            printf("  %10.4f %12.4f %14.4f%s\n", x[i], x[i] * tc.thread_pitch * 1e3, y[i],
+                   !isfinite(w) ? "  (no trip)" : early ? "  (onset below spindle.start: trips as soon as it starts)" : "");
     }
     int solved = 0;
     double t_sol = 0, w_sol = 0;

@@ -123,7 +123,9 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
             yp[i] = (a.method & RS_METHOD_PAPER) && e.status == RS_OK ? e.omega_trip / RS_RPM : NAN;
             yd[i] = (a.method & RS_METHOD_DYNAMIC) && r.status == RS_OK ? r.omega_trip / RS_RPM : NAN;
             snprintf(seq[i], sizeof seq[i], "%s", rs_trip_sequence_name(st.sequence));
-            printf("  %14.6g %14.4f %14.4f %14.4f  %s\n", x[i], yo[i], yp[i], yd[i], seq[i]);
+            int early = st.inner.status == RS_OK && st.inner.omega <= tc.params.omega_0;
+            printf("  %14.6g %14.4f %14.4f %14.4f  %s%s\n", x[i], yo[i], yp[i], yd[i], seq[i],
+                   early ? "  (onset below spindle.start: trips as soon as it starts)" : "");
         }
         rs_cli_laws_free(&laws);
         rs_trip_case_free(&tc);
