@@ -18,7 +18,9 @@ START_TEST(bad_cases_exit_1_without_output)
     int n = 0;
     while ((e = readdir(dp))) {
         size_t len = strlen(e->d_name);
-        if (strncmp(e->d_name, "bad_", 4) || len < 5 || strcmp(e->d_name + len - 4, ".cfg")) continue;
+        if (strncmp(e->d_name, "bad_", 4) || !strncmp(e->d_name, "bad_trip_", 9) || len < 5 ||
+            strcmp(e->d_name + len - 4, ".cfg"))
+            continue; /* bad_trip_*.cfg are trip cases: test_trip_cli */
         char cfg[4400], csv[512], plot[512];
         snprintf(cfg, sizeof cfg, "%s/%s", dir, e->d_name);
         const char *out = rs_test_tmpdir();

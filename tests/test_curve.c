@@ -161,7 +161,7 @@ START_TEST(between_grid_points_closed_form)
      *   2 delta / (1 - (omega/omega_c)^2) = 1.05e-3 at 0.9 omega_c.
      * - interpolation in omega^2 with the pole taken out, measured by
      *   interpolating a table of closed-form values on the same grid.  O(h^3):
-     *   ~2e-5 for 17 speeds to 0.9 omega_c (docs/curves.md 3).
+     *   3.5e-5 for 17 speeds to 0.9 omega_c (docs/curves.md 3; 4e-3 with the pole left in).
      * The total must stay within their sum everywhere (plus rounding). */
     rs_spring s = inner_spring();
     rs_diag *d = rs_diag_alloc();
@@ -355,36 +355,42 @@ static void quotients(const rs_curve *c, int a, double l, double w, double z, do
 
 START_TEST(interpolation_is_c1)
 {
-    /* across interior nodes of each axis, at off-grid values of the others:
-     * left and right difference quotients agree to O(h f'') (h = 1e-6 of the
-     * range), while the cell-to-cell change of a piecewise linear
-     * interpolant's slope would be O(cell f''), ~1e4 times larger */
+    /* Across interior nodes of each axis, at off-grid values of the others, the
+     * left and right difference quotients differ by O(h f''): the jump shrinks
+     * tenfold with h (a kink would leave a jump that does not shrink), and at
+     * h = 1e-6 of the range it is below 1e-4 of the slope. */
     rs_curve *c = synthetic(smooth);
     const double *axis[3] = {c->length, c->speed, c->z_in};
     int n[3] = {c->n_length, c->n_speed, c->n_pos};
     double range[3] = {0.01, 200.0, 0.022};
-    double worst_rel = 0.0;
+    double worst_rel = 0.0, worst_ratio = 0.0;
     for (int a = 0; a < 3; a++)
         for (int node = 1; node < n[a] - 1; node++) {
             double p[3] = {0.0227, 123.0, 0.0031};
             p[a] = axis[a][node];
-            double h = RS_C1_H * range[a], dq[2][2];
-            quotients(c, a, p[0], p[1], p[2], h, dq);
+            double dq5[2][2], dq6[2][2];
+            quotients(c, a, p[0], p[1], p[2], 1e-5 * range[a], dq5);
+            quotients(c, a, p[0], p[1], p[2], 1e-6 * range[a], dq6);
             /* the slope of the data across the neighbouring cells, for scale */
-            double fl, fr, tmp;
+            double fl[2], fr[2];
             double pl[3] = {p[0], p[1], p[2]}, pr[3] = {p[0], p[1], p[2]};
             pl[a] = axis[a][node - 1];
             pr[a] = axis[a][node + 1];
-            rs_curve_eval(c, pl[0], pl[1], pl[2], &fl, &tmp);
-            rs_curve_eval(c, pr[0], pr[1], pr[2], &fr, &tmp);
-            double slope = fabs(fr - fl) / (axis[a][node + 1] - axis[a][node - 1]) + 1e-3 * 50.0 / range[a];
-            double jump = fabs(dq[0][1] - dq[0][0]);
-            worst_rel = fmax(worst_rel, jump / slope);
-            ck_assert_msg(jump <= 1e-4 * slope, "axis %d node %d: slope jumps %g (left %g, right %g)", a, node,
-                          jump, dq[0][0], dq[0][1]);
-            ck_assert_msg(fabs(dq[1][1] - dq[1][0]) <= 1e-4 * slope, "c_out: axis %d node %d", a, node);
+            ck_assert_int_eq(rs_curve_eval(c, pl[0], pl[1], pl[2], &fl[0], &fl[1]), RS_OK);
+            ck_assert_int_eq(rs_curve_eval(c, pr[0], pr[1], pr[2], &fr[0], &fr[1]), RS_OK);
+            for (int e = 0; e < 2; e++) {
+                double slope = fabs(fr[e] - fl[e]) / (axis[a][node + 1] - axis[a][node - 1]) + 1e-3 * 50.0 / range[a];
+                double j5 = fabs(dq5[e][1] - dq5[e][0]), j6 = fabs(dq6[e][1] - dq6[e][0]);
+                worst_rel = fmax(worst_rel, j6 / slope);
+                worst_ratio = fmax(worst_ratio, j6 / (j5 + 1e-300));
+                ck_assert_msg(j6 <= 1e-4 * slope, "axis %d node %d: slope jumps %g (left %g, right %g)", a, node, j6,
+                              dq6[e][0], dq6[e][1]);
+                ck_assert_msg(j6 <= 0.15 * j5 + 1e-9 * slope, "axis %d node %d: jump %g at h, %g at h/10", a, node,
+                              j5, j6);
+            }
         }
-    fprintf(stderr, "curve: C1 check: largest slope jump across a node %.2g of the slope\n", worst_rel);
+    fprintf(stderr, "curve: C1 check: slope jump across a node at h = 1e-6 range: %.2g of the slope; "
+            "jump(h/10)/jump(h) <= %.3f\n", worst_rel, worst_ratio);
     rs_curve_free(c);
 }
 END_TEST

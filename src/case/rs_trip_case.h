@@ -43,6 +43,11 @@ typedef struct rs_trip_case {
 int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
                       rs_diag *d);
 void rs_trip_case_free(rs_trip_case *tc);
+/* Move the adjusting bushing by turns (x adjustment.thread_pitch, + =
+ * plungers outward): r_0, d_1 and the inner spring's ends move out by the
+ * shift, so does the outer spring's inward end (its outward end is on the
+ * shaft), which changes the outer precompression. */
+void rs_trip_case_apply_turns(rs_trip_case *tc, double turns);
 /* Index of the spring called name in tc, -1 if none. */
 int rs_trip_case_spring(const rs_trip_case *tc, const char *name);
 

@@ -316,3 +316,18 @@ int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs
     }
     return RS_OK;
 }
+
+/* Screwing the bushing in by `turns` moves both plungers' rest position
+ * outward by turns x pitch: r_0 and d_1 grow, the inner spring (between the
+ * inner plunger and the outer plunger's cover) moves along unchanged, the
+ * outer spring's inward end moves out while its outward end stays on the shaft. */
+void rs_trip_case_apply_turns(rs_trip_case *tc, double turns)
+{
+    double shift = turns * tc->thread_pitch;
+    rs_trip_params *p = &tc->params;
+    p->r_0 += shift;
+    p->d_1 += shift;
+    p->z2_in += shift;
+    p->z2_out += shift;
+    p->z1_in += shift;
+}

@@ -41,27 +41,11 @@ static int parse_args(int argc, char **argv, adjust_args *a, rs_diag *d)
     return RS_OK;
 }
 
-/* Screwing the bushing in by `turns` moves both plungers' rest position
- * outward by turns x pitch: r_0 and d_1 grow, the inner spring (between the
- * inner plunger and the outer plunger's cover) moves along unchanged, the
- * outer spring's inward end moves out while its outward end stays on the shaft. */
-static void apply_turns(const rs_trip_case *base, double turns, rs_trip_case *tc)
-{
-    *tc = *base;
-    double shift = turns * base->thread_pitch;
-    rs_trip_params *p = &tc->params;
-    p->r_0 += shift;
-    p->d_1 += shift;
-    p->z2_in += shift;
-    p->z2_out += shift;
-    p->z1_in += shift;
-}
-
 /* Trip speed [rad/s] at a bushing setting; NAN when it does not trip. */
 static int trip_at(const rs_trip_case *base, int method, double turns, double *omega, int *early, rs_diag *d)
 {
-    rs_trip_case tc;
-    apply_turns(base, turns, &tc);
+    rs_trip_case tc = *base;
+    rs_trip_case_apply_turns(&tc, turns);
     rs_trip_static st;
     rs_trip_estimate e;
     rs_trip_result r;

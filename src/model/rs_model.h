@@ -94,4 +94,101 @@ void rs_model_set_precompression(rs_model *m, double l);
 rs_model *rs_model_alloc(rs_model_kind kind, int n_node, int dof_per_node, int n_fixed, size_t cap);
 void rs_model_free(rs_model *m); /* accepts NULL */
 
+/* ---- one point, seat loads, the beams of a helix (src/model/point.c) ---- */
+
+/* One speed omega [rad/s] and one offset z_a [m]: the same solution as one
+ * point of rs_model_sweep, with the full displacement u (n_dof, caller-owned;
+ * u_x u_y u_z [m], r_x r_y r_z [rad] per node for a helix).  Returns RS_OK
+ * with pt->status RS_OK, or RS_OK with pt->status RS_CRITICAL (K - omega^2 G
+ * not positive definite; u set to NaN); a failure status otherwise (message
+ * in d).  Allocates and analyses a solver per call: for many points use
+ * rs_model_sweep. */
+int rs_model_solve_point(const rs_model *m, double omega, double z_a, double *u, rs_model_point *pt, rs_diag *d);
+
+/* Seat loads and compressive forces of pt from the reactions r (n_fixed: the
+ * force each constraint applies to the spring, (K - omega^2 G) u - f),
+ * moments about the seat centres (0, 0, z_a) and (0, 0, z_a + L) with the
+ * constrained nodes at their installed positions (as rs_model_sweep does).
+ * Fills pt->adjusting, striking, c_adjusting, c_striking only. */
+void rs_model_seat_loads(const rs_model *m, const double *r, double z_a, rs_model_point *pt);
+
+/* The beams of a helix model, recovered from its stiffness: two nodes
+ * coupled in K are joined by one element (true of rs_model_build_helix).
+ * *elem gets a new array of *n_elem x 2 node indices (a < b; free it), and
+ * the check that the beams of s's wire section (rs_section_circle) give back
+ * m->K to 1e-9 guards against a model built for another spring.  RS_OK;
+ * RS_ERR_INPUT (not a helix model, no elements, K not reproduced: message in
+ * d) or RS_ERR_NOMEM. */
+int rs_model_helix_elements(const rs_model *m, const rs_spring *s, int *n_elem, int **elem, rs_diag *d);
+/* Reference vector of the beam a-b for rs_beam_frame, the one
+ * rs_model_build_helix uses: the inward radial direction at its midpoint. */
+void rs_model_beam_reference(const rs_model *m, int a, int b, double ref[3]);
+
+/* ---- geometric nonlinearity (src/model/nonlinear.c, docs/nonlinear.md) ---- */
+struct rs_section;
+
+/* Corotational 3D beam (Battini & Pacoste 2002; docs/nonlinear.md N3-N9): the
+ * linear Timoshenko element (H8) in a frame that follows the chord and the
+ * mean nodal twist.  Reference: nodes X1, X2 [m], frame t0 (rows e1 e2 e3,
+ * from rs_beam_frame).  Current state: translations u1, u2 [m] and nodal
+ * rotation matrices R1, R2 (row-major, from the reference; updated
+ * R <- exp(S(dw)) R by spatial spins dw).  Writes the global internal force
+ * f (12: forces [N], moments [N m]) and, when k is not NULL, the tangent
+ * df/d(u, w) (12 x 12 row-major, not symmetric away from equilibrium).
+ * RS_OK, or RS_ERR_NUMERIC for a degenerate element or a local rotation
+ * beyond about 1.4 rad (then the mesh is too coarse for the deformation). */
+int rs_corot_beam(const struct rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
+                  const double u1[3], const double u2[3], const double R1[9], const double R2[9], double f[12],
+                  double k[144]);
+
+/* Newton progress: stage 1 = load (precompression, dead load) factor
+ * lambda, stage 2 = speed omega [rad/s]; residual norms on the free dofs
+ * relative to the load scale (forces; moments also divided by the model
+ * size). */
+typedef void (*rs_nl_monitor_fn)(void *ctx, int stage, double load, int iter, double res_force,
+                                 double res_moment);
+typedef struct rs_nl_stats {
+    int iterations; /* Newton iterations (linear solves) in all [-] */
+} rs_nl_stats;
+typedef struct rs_nl_options {
+    int max_iter;          /* Newton iterations per step before the step is cut [-] */
+    int load_steps;        /* first number of steps for the precompression [-] */
+    int max_cuts;          /* step halvings before a point is given up [-] */
+    double rtol;           /* residual / load scale at convergence [-] */
+    double reaction_rtol;  /* change of the reactions over the last iteration / load scale [-] */
+    rs_nl_monitor_fn monitor; /* may be NULL */
+    void *ctx;             /* for monitor */
+    rs_nl_stats *stats;    /* filled when not NULL */
+} rs_nl_options;
+/* max_iter 25, load_steps 4, max_cuts 10, rtol 1e-10, reaction_rtol 1e-8. */
+void rs_nl_options_default(rs_nl_options *o);
+
+/* Geometrically nonlinear point: corotational beams on the helix model m
+ * (elements from rs_model_helix_elements, section from s), the prescribed
+ * displacements m->fixed_u and the dead load f_dead (n_dof, may be NULL)
+ * stepped together as lambda fixed_u, lambda f_dead, lambda 0 -> 1 at rest,
+ * then the speed continued 0 -> omega with the centrifugal load on the
+ * current positions omega^2 G (x0 + u) and its tangent -omega^2 G
+ * (docs/nonlinear.md N10-N11).  One symbolic analysis; the tangent is
+ * refactorised every iteration.  u (n_dof, may be NULL): translations [m]
+ * and the rotation vector of each node [rad].  opt may be NULL (defaults).
+ * Returns RS_OK with pt->status RS_OK, RS_CRITICAL (the tangent lost
+ * positive definiteness on the way or at the end: no stable equilibrium) or
+ * RS_ERR_NUMERIC (Newton failed after max_cuts step cuts; warning in d);
+ * RS_ERR_INPUT / RS_ERR_NOMEM (message in d). */
+int rs_model_solve_nonlinear(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, double omega,
+                             double z_a, const double *f_dead, double *u, rs_model_point *pt, rs_diag *d);
+
+/* The nonlinear counterpart of rs_model_sweep (same out layout and fields):
+ * the precompression once, then for each offset the speeds in increasing
+ * order, each continued from the last.  A point that is RS_CRITICAL (or
+ * RS_ERR_NUMERIC, with a warning) ends that offset: the faster speeds get
+ * the same status.  Returns RS_OK or a failure. */
+int rs_model_sweep_nonlinear(const rs_model *m, const rs_spring *s, int n_speed, const double *omega, int n_offset,
+                             const double *z_a, rs_model_point *out, rs_diag *d);
+/* The same with options (opt may be NULL). */
+int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, int n_speed,
+                                 const double *omega, int n_offset, const double *z_a, rs_model_point *out,
+                                 rs_diag *d);
+
 #endif /* RS_MODEL_H */

@@ -1,0 +1,745 @@
+/* nonlinear.c: corotational 3D beam (Battini & Pacoste 2002) and Newton load/speed continuation of a helix */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_elem.h"
+#include "rs_model.h"
+
+/* Equations (N1)...(N12) are those of docs/nonlinear.md. 3 x 3 matrices are
+ * row-major, a[3 * i + j]. */
+
+/* ---- small 3-vector and rotation helpers --------------------------------- */
+static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static void cross3(const double a[3], const double b[3], double c[3])
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void skew3(const double v[3], double s[9])
+{
+    s[0] = 0.0, s[1] = -v[2], s[2] = v[1];
+    s[3] = v[2], s[4] = 0.0, s[5] = -v[0];
+    s[6] = -v[1], s[7] = v[0], s[8] = 0.0;
+}
+
+static void mul3(const double a[9], const double b[9], double c[9])
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+}
+
+static void matvec3(const double a[9], const double v[3], double y[3])
+{
+    for (int i = 0; i < 3; i++) y[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
+}
+
+static void matTvec3(const double a[9], const double v[3], double y[3])
+{
+    for (int i = 0; i < 3; i++) y[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
+}
+
+/* exp(S(theta)) by Rodrigues' formula (N2), series below 1e-4 rad. */
+static void rot_exp(const double th[3], double r[9])
+{
+    double a2 = dot3(th, th), a = sqrt(a2), sa, ca;
+    if (a < 1e-4) {
+        sa = 1.0 - a2 / 6.0 + a2 * a2 / 120.0;  /* sin a / a */
+        ca = 0.5 - a2 / 24.0 + a2 * a2 / 720.0; /* (1 - cos a) / a^2 */
+    } else {
+        sa = sin(a) / a;
+        ca = (1.0 - cos(a)) / a2;
+    }
+    double s[9], s2[9];
+    skew3(th, s);
+    mul3(s, s, s2);
+    for (int i = 0; i < 9; i++) r[i] = (i % 4 == 0 ? 1.0 : 0.0) + sa * s[i] + ca * s2[i];
+}
+
+/* Rotation vector of r, |theta| < pi (N2); atan2 keeps small angles exact. */
+static void rot_log(const double r[9], double th[3])
+{
+    double v[3] = {0.5 * (r[7] - r[5]), 0.5 * (r[2] - r[6]), 0.5 * (r[3] - r[1])};
+    double s = sqrt(dot3(v, v)), c = 0.5 * (r[0] + r[4] + r[8] - 1.0);
+    double a = atan2(s, c), f;
+    if (a < 1e-4)
+        f = 1.0 + a * a / 6.0 + 7.0 * a * a * a * a / 360.0; /* a / sin a */
+    else
+        f = a / s;
+    for (int i = 0; i < 3; i++) th[i] = f * v[i];
+}
+
+/* Ts^-1(theta) = c1 I + c2 theta theta^T - S(theta)/2 (N5), with
+ * c1 = (a/2) cot(a/2), c2 = (1 - c1)/a^2; also nu(a) of K_h (N9). */
+static void ts_inverse(const double th[3], double t[9], double *c2_out, double *nu_out)
+{
+    double a2 = dot3(th, th), a = sqrt(a2), c1, c2, nu;
+    if (a < 0.05) {
+        c2 = 1.0 / 12.0 + a2 / 720.0 + a2 * a2 / 30240.0 + a2 * a2 * a2 / 1209600.0;
+        c1 = 1.0 - a2 * c2;
+        nu = 1.0 / 360.0 + a2 / 7560.0 + a2 * a2 / 201600.0 + a2 * a2 * a2 / 5987520.0;
+    } else {
+        c1 = 0.5 * a / tan(0.5 * a);
+        c2 = (1.0 - c1) / a2;
+        double sh = sin(0.5 * a);
+        nu = (a * (a + sin(a)) - 8.0 * sh * sh) / (4.0 * a2 * a2 * sh * sh);
+    }
+    double s[9];
+    skew3(th, s);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) t[3 * i + j] = (i == j ? c1 : 0.0) + c2 * th[i] * th[j] - 0.5 * s[3 * i + j];
+    if (c2_out) *c2_out = c2;
+    if (nu_out) *nu_out = nu;
+}
+
+/* ---- the corotational element ------------------------------------------- */
+int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
+                  const double u1[3], const double u2[3], const double R1[9], const double R2[9], double f[12],
+                  double k[144])
+{
+    double D[3], du[3], dx[3];
+    for (int i = 0; i < 3; i++) {
+        D[i] = X2[i] - X1[i];
+        du[i] = u2[i] - u1[i];
+        dx[i] = D[i] + du[i];
+    }
+    double l0 = sqrt(dot3(D, D)), l = sqrt(dot3(dx, dx));
+    if (!(l0 > 0.0) || !(l > 0.0) || !isfinite(l)) return RS_ERR_NUMERIC;
+    /* (N3) u_bar = l - l0 from the displacements, free of cancellation */
+    double ubar = (2.0 * dot3(D, du) + dot3(du, du)) / (l + l0);
+    double r1[3] = {dx[0] / l, dx[1] / l, dx[2] / l};
+    /* (N4) corotated frame: r1 along the chord, r3 = r1 x q, q the mean of
+     * the nodal images of the reference e2 */
+    const double *e2 = t0 + 3;
+    double q1[3], q2[3], q[3], r2[3], r3[3];
+    matvec3(R1, e2, q1);
+    matvec3(R2, e2, q2);
+    for (int i = 0; i < 3; i++) q[i] = 0.5 * (q1[i] + q2[i]);
+    cross3(r1, q, r3);
+    double n3 = sqrt(dot3(r3, r3));
+    if (!(n3 > 1e-8)) return RS_ERR_NUMERIC;
+    for (int i = 0; i < 3; i++) r3[i] /= n3;
+    cross3(r3, r1, r2);
+    double rr[9]; /* columns r1 r2 r3 */
+    for (int i = 0; i < 3; i++) rr[3 * i] = r1[i], rr[3 * i + 1] = r2[i], rr[3 * i + 2] = r3[i];
+    /* reference frame R0 = t0^T (columns e1 e2 e3); R_bar_i = Rr^T R_i R0 */
+    double r0[9], th[2][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) r0[3 * i + j] = t0[3 * j + i];
+    for (int node = 0; node < 2; node++) {
+        double a[9], rb[9];
+        mul3(node == 0 ? R1 : R2, r0, a);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                rb[3 * i + j] = rr[i] * a[j] + rr[3 + i] * a[3 + j] + rr[6 + i] * a[6 + j];
+        rot_log(rb, th[node]);
+        if (!(dot3(th[node], th[node]) < 2.0)) return RS_ERR_NUMERIC; /* local rotation beyond 1.4 rad */
+    }
+    /* (N6) local stiffness: the linear element (H8) on (u_bar, theta_bar_1,
+     * theta_bar_2); with no local transverse displacement only its axial
+     * and rotational rows remain */
+    double kfull[144], kl[7][7];
+    rs_beam_stiffness_local(sec, l0, kfull);
+    static const int map[7] = {0, 3, 4, 5, 9, 10, 11};
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 7; j++) kl[i][j] = kfull[12 * map[i] + map[j]];
+    double pl[7] = {ubar, th[0][0], th[0][1], th[0][2], th[1][0], th[1][1], th[1][2]}, fl[7];
+    for (int i = 0; i < 7; i++) {
+        fl[i] = 0.0;
+        for (int j = 0; j < 7; j++) fl[i] += kl[i][j] * pl[j];
+    }
+    /* (N5) moments conjugate to the local spins: m_a = Ts^-T m */
+    double tinv[2][9], c2[2], nu[2], ma[6];
+    for (int node = 0; node < 2; node++) {
+        ts_inverse(th[node], tinv[node], &c2[node], &nu[node]);
+        matTvec3(tinv[node], fl + 1 + 3 * node, ma + 3 * node);
+    }
+    /* (N7) G^T (3 x 12, local components) and P = [0 I 0 0; 0 0 0 I] - [G^T; G^T] */
+    double ql[3] = {dot3(r1, q), dot3(r2, q), dot3(r3, q)};
+    double eta = ql[0] / ql[1];
+    double eta11 = dot3(r1, q1) / ql[1], eta12 = dot3(r2, q1) / ql[1];
+    double eta21 = dot3(r1, q2) / ql[1], eta22 = dot3(r2, q2) / ql[1];
+    double gt[3][12];
+    memset(gt, 0, sizeof gt);
+    gt[0][2] = eta / l, gt[0][3] = eta12 / 2.0, gt[0][4] = -eta11 / 2.0;
+    gt[0][8] = -eta / l, gt[0][9] = eta22 / 2.0, gt[0][10] = -eta21 / 2.0;
+    gt[1][2] = 1.0 / l, gt[1][8] = -1.0 / l;
+    gt[2][1] = -1.0 / l, gt[2][7] = 1.0 / l;
+    double p[6][12];
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 12; j++) p[i][j] = -gt[i % 3][j];
+    for (int i = 0; i < 3; i++) p[i][3 + i] += 1.0, p[3 + i][9 + i] += 1.0;
+    /* (N8) f = N r + E P^T m_a, r = [-r1 0 r1 0] */
+    double n_loc[12], rv[12] = {-r1[0], -r1[1], -r1[2], 0, 0, 0, r1[0], r1[1], r1[2], 0, 0, 0};
+    for (int j = 0; j < 12; j++) {
+        n_loc[j] = 0.0;
+        for (int i = 0; i < 6; i++) n_loc[j] += p[i][j] * ma[i];
+    }
+    double N = fl[0];
+    for (int b = 0; b < 4; b++) {
+        double g[3];
+        matvec3(rr, n_loc + 3 * b, g);
+        for (int i = 0; i < 3; i++) f[3 * b + i] = N * rv[3 * b + i] + g[i];
+    }
+    if (!k) return RS_OK;
+
+    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ---- */
+    /* B (7 x 12, global) = [r; P E^T] */
+    double bg[7][12];
+    for (int j = 0; j < 12; j++) bg[0][j] = rv[j];
+    for (int i = 0; i < 6; i++)
+        for (int b = 0; b < 4; b++)
+            for (int c = 0; c < 3; c++) /* (P_b Rr^T)_c = sum_k P[i][3b+k] Rr[c][k] */
+                bg[1 + i][3 * b + c] =
+                    p[i][3 * b] * rr[3 * c] + p[i][3 * b + 1] * rr[3 * c + 1] + p[i][3 * b + 2] * rr[3 * c + 2];
+    /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)) */
+    double ba[7][7], ka[7][7], w[7][7];
+    memset(ba, 0, sizeof ba);
+    ba[0][0] = 1.0;
+    for (int node = 0; node < 2; node++)
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) ba[1 + 3 * node + i][1 + 3 * node + j] = tinv[node][3 * i + j];
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 7; j++) {
+            double s = 0.0;
+            for (int q2i = 0; q2i < 7; q2i++) s += kl[i][q2i] * ba[q2i][j];
+            w[i][j] = s;
+        }
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 7; j++) {
+            double s = 0.0;
+            for (int q2i = 0; q2i < 7; q2i++) s += ba[q2i][i] * w[q2i][j];
+            ka[i][j] = s;
+        }
+    for (int node = 0; node < 2; node++) {
+        /* K_h = [c2 (th m^T - 2 m th^T + (th.m) I) + nu S(th)^2 m th^T - S(m)/2] Ts^-1 */
+        const double *t = th[node], *mm = fl + 1 + 3 * node;
+        double st[9], st2[9], sm[9], h[9], hm[3], kh[9];
+        skew3(t, st);
+        mul3(st, st, st2);
+        skew3(mm, sm);
+        matvec3(st2, mm, hm);
+        double tm = dot3(t, mm);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                h[3 * i + j] = c2[node] * (t[i] * mm[j] - 2.0 * mm[i] * t[j] + (i == j ? tm : 0.0)) +
+                               nu[node] * hm[i] * t[j] - 0.5 * sm[3 * i + j];
+        mul3(h, tinv[node], kh);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) ka[1 + 3 * node + i][1 + 3 * node + j] += kh[3 * i + j];
+    }
+    /* K = B^T K_a B */
+    double kb[7][12];
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 12; j++) {
+            double s = 0.0;
+            for (int q2i = 0; q2i < 7; q2i++) s += ka[i][q2i] * bg[q2i][j];
+            kb[i][j] = s;
+        }
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 12; j++) {
+            double s = 0.0;
+            for (int q2i = 0; q2i < 7; q2i++) s += bg[q2i][i] * kb[q2i][j];
+            k[12 * i + j] = s;
+        }
+    /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], D3 = (I - r1 r1^T)/l */
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            double d3 = N * ((i == j ? 1.0 : 0.0) - r1[i] * r1[j]) / l;
+            k[12 * i + j] += d3;
+            k[12 * (6 + i) + 6 + j] += d3;
+            k[12 * i + 6 + j] -= d3;
+            k[12 * (6 + i) + j] -= d3;
+        }
+    /* - E Q G^T E^T + E G a r^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)] */
+    double av[3] = {0.0, eta / l * (ma[0] + ma[3]) - (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
+    double qg[12][12], ga[12];
+    for (int b = 0; b < 4; b++) {
+        double sq[9];
+        skew3(n_loc + 3 * b, sq);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 12; j++) qg[3 * b + i][j] = sq[3 * i] * gt[0][j] + sq[3 * i + 1] * gt[1][j] + sq[3 * i + 2] * gt[2][j];
+    }
+    for (int j = 0; j < 12; j++) ga[j] = gt[0][j] * av[0] + gt[1][j] * av[1] + gt[2][j] * av[2];
+    double ega[12];
+    for (int b = 0; b < 4; b++) matvec3(rr, ga + 3 * b, ega + 3 * b);
+    for (int ab = 0; ab < 4; ab++)
+        for (int bb = 0; bb < 4; bb++) {
+            /* global block = Rr (QG^T)_ab Rr^T */
+            double blk[9], tmp[9], out[9], rrt[9];
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++) blk[3 * i + j] = qg[3 * ab + i][3 * bb + j], rrt[3 * i + j] = rr[3 * j + i];
+            mul3(rr, blk, tmp);
+            mul3(tmp, rrt, out);
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++)
+                    k[12 * (3 * ab + i) + 3 * bb + j] += -out[3 * i + j] + ega[3 * ab + i] * rv[3 * bb + j];
+        }
+    return RS_OK;
+}
+
+/* ---- the assembled nonlinear problem ------------------------------------- */
+void rs_nl_options_default(rs_nl_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->max_iter = 25;
+    o->load_steps = 4;
+    o->max_cuts = 10;
+    o->rtol = 1e-10;
+    o->reaction_rtol = 1e-8;
+}
+
+typedef struct nl_work {
+    const rs_model *m;
+    rs_diag *d;
+    rs_nl_options opt;
+    rs_section sec;
+    int n_elem;
+    int *elem;        /* n_elem x 2 node indices */
+    double *t0;       /* n_elem x 9 reference frames (rows e1 e2 e3) */
+    double *ut;       /* n_node x 3 translations [m] */
+    double *rot;      /* n_node x 9 nodal rotation from the reference */
+    double *fixcur;   /* n_fixed: value now imposed on each constrained dof [m, rad] */
+    double *fint, *fext, *res, *du, *dfix, *xp, *rhs;
+    double *rprev;    /* n_fixed: reactions of the previous iterate */
+    double lref;      /* model size [m] */
+    rs_triplet *kt;   /* tangent, full element blocks */
+    rs_solver *solver;
+    int iterations;   /* total Newton iterations */
+    /* last residual evaluation */
+    double res_force, res_moment, fref;
+    /* saved state for step cuts */
+    double *s_ut, *s_rot, *s_fix;
+} nl_work;
+
+static void nl_free(nl_work *w)
+{
+    if (!w) return;
+    free(w->elem);
+    free(w->t0);
+    free(w->ut);
+    free(w->rot);
+    free(w->fixcur);
+    free(w->fint);
+    free(w->fext);
+    free(w->res);
+    free(w->du);
+    free(w->dfix);
+    free(w->xp);
+    free(w->rhs);
+    free(w->rprev);
+    free(w->s_ut);
+    free(w->s_rot);
+    free(w->s_fix);
+    rs_triplet_free(w->kt);
+    rs_solver_free(w->solver);
+    free(w);
+}
+
+static void nl_reset(nl_work *w)
+{
+    const rs_model *m = w->m;
+    memset(w->ut, 0, (size_t)m->n_node * 3 * sizeof *w->ut);
+    for (int i = 0; i < m->n_node; i++)
+        for (int c = 0; c < 9; c++) w->rot[9 * i + c] = c % 4 == 0 ? 1.0 : 0.0;
+    memset(w->fixcur, 0, ((size_t)m->n_fixed + 1) * sizeof *w->fixcur);
+}
+
+static void nl_save(nl_work *w, int restore)
+{
+    size_t nn = (size_t)w->m->n_node, nf = (size_t)w->m->n_fixed + 1;
+    if (restore) {
+        memcpy(w->ut, w->s_ut, 3 * nn * sizeof(double));
+        memcpy(w->rot, w->s_rot, 9 * nn * sizeof(double));
+        memcpy(w->fixcur, w->s_fix, nf * sizeof(double));
+    } else {
+        memcpy(w->s_ut, w->ut, 3 * nn * sizeof(double));
+        memcpy(w->s_rot, w->rot, 9 * nn * sizeof(double));
+        memcpy(w->s_fix, w->fixcur, nf * sizeof(double));
+    }
+}
+
+/* Internal forces (and the symmetrised tangent into w->kt) at the current state. */
+static int nl_assemble(nl_work *w, int tangent)
+{
+    const rs_model *m = w->m;
+    memset(w->fint, 0, (size_t)m->n_dof * sizeof *w->fint);
+    if (tangent) w->kt->nnz = 0;
+    for (int e = 0; e < w->n_elem; e++) {
+        int a = w->elem[2 * e], b = w->elem[2 * e + 1];
+        double fe[12], ke[144];
+        int st = rs_corot_beam(&w->sec, m->node_xyz + 3 * a, m->node_xyz + 3 * b, w->t0 + 9 * e, w->ut + 3 * a,
+                               w->ut + 3 * b, w->rot + 9 * a, w->rot + 9 * b, fe, tangent ? ke : NULL);
+        if (st != RS_OK) return st;
+        int dof[12];
+        for (int c = 0; c < 6; c++) dof[c] = 6 * a + c, dof[6 + c] = 6 * b + c;
+        for (int i = 0; i < 12; i++) w->fint[dof[i]] += fe[i];
+        if (!tangent) continue;
+        /* symmetric part (docs/nonlinear.md 3: the skew part vanishes at
+         * equilibrium when no moments are applied); every entry is added,
+         * zeros too, so the pattern never changes */
+        for (int i = 0; i < 12; i++)
+            for (int j = 0; j < 12; j++) {
+                int gi = dof[i], gj = dof[j];
+                if (gi > gj) continue;
+                double v = 0.5 * (ke[12 * i + j] + ke[12 * j + i]);
+                if (rs_triplet_add(w->kt, gi, gj, v) != RS_OK) return RS_ERR_NOMEM;
+            }
+    }
+    return RS_OK;
+}
+
+/* External load omega^2 G (x0 + u) + lambda f_dead (N10) and the residual
+ * fint - fext; norms on the free dofs, reactions at the fixed ones. */
+static void nl_residual(nl_work *w, double omega, double z_a, double lambda, const double *f_dead)
+{
+    const rs_model *m = w->m;
+    size_t n = (size_t)m->n_dof;
+    for (int i = 0; i < m->n_node; i++)
+        for (int c = 0; c < 6; c++) {
+            size_t k = 6 * (size_t)i + (size_t)c;
+            w->xp[k] = m->pos[k] + z_a * m->shift[k] + (c < 3 ? w->ut[3 * i + c] : 0.0);
+        }
+    rs_triplet_mult(m->G, w->xp, w->fext);
+    double w2 = omega * omega, fref = 0.0;
+    for (size_t k = 0; k < n; k++) {
+        w->fext[k] = w2 * w->fext[k] + (f_dead ? lambda * f_dead[k] : 0.0);
+        w->res[k] = w->fint[k] - w->fext[k];
+        if (k % 6 < 3) fref += fabs(w->fext[k]);
+    }
+    for (int k = 0; k < m->n_fixed; k++) {
+        if (m->fixed[k] % 6 < 3) fref += fabs(w->res[m->fixed[k]]);
+        w->xp[m->fixed[k]] = NAN; /* mark: not a free dof */
+    }
+    double rf = 0.0, rm = 0.0;
+    for (size_t k = 0; k < n; k++) {
+        if (isnan(w->xp[k])) continue;
+        if (k % 6 < 3)
+            rf += w->res[k] * w->res[k];
+        else
+            rm += w->res[k] * w->res[k];
+    }
+    w->res_force = sqrt(rf);
+    w->res_moment = sqrt(rm);
+    w->fref = fref > 1e-300 ? fref : 1e-300;
+}
+
+#define NL_UNSTABLE 100 /* converged, but the tangent is not positive definite */
+
+/* Newton at fixed (omega, z_a, lambda): the constrained dofs go to lambda
+ * times their prescribed values.  RS_OK; RS_CRITICAL (a tangent was not
+ * positive definite), NL_UNSTABLE (converged to an equilibrium whose tangent
+ * is not positive definite), RS_ERR_NUMERIC (no convergence), RS_ERR_NOMEM. */
+static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lambda, const double *f_dead,
+                     int check_stable, int *iters)
+{
+    const rs_model *m = w->m;
+    size_t n = (size_t)m->n_dof;
+    int pending = 0;
+    for (int k = 0; k < m->n_fixed; k++) {
+        w->dfix[k] = lambda * m->fixed_u[k] - w->fixcur[k];
+        if (w->dfix[k] != 0.0) pending = 1;
+    }
+    double first = -1.0;
+    for (int it = 0;; it++) {
+        int st = nl_assemble(w, 1);
+        if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
+        nl_residual(w, omega, z_a, lambda, f_dead);
+        double rf = w->res_force / w->fref, rm = w->res_moment / (w->fref * w->lref);
+        double dr = 0.0;
+        for (int k = 0; k < m->n_fixed; k++) {
+            double r = w->res[m->fixed[k]];
+            double scale = m->fixed[k] % 6 < 3 ? 1.0 : w->lref;
+            dr = fmax(dr, fabs(r - w->rprev[k]) / scale);
+            w->rprev[k] = r;
+        }
+        dr /= w->fref;
+        if (w->opt.monitor) w->opt.monitor(w->opt.ctx, stage, stage == 1 ? lambda : omega, it, rf, rm);
+        if (!isfinite(rf) || !isfinite(rm)) return RS_ERR_NUMERIC;
+        double worst = fmax(rf, rm);
+        if (!pending && worst <= w->opt.rtol && (it == 0 || dr <= w->opt.reaction_rtol)) {
+            *iters = it;
+            if (!check_stable) return RS_OK;
+            st = rs_solver_set_stiffness(w->solver, w->kt);
+            if (st != RS_OK) return st;
+            st = rs_solver_factorize(w->solver, omega);
+            return st == RS_CRITICAL ? NL_UNSTABLE : st;
+        }
+        if (first < 0.0) first = worst;
+        if (it >= w->opt.max_iter || (it >= 3 && worst > 1e3 * first)) return RS_ERR_NUMERIC;
+        /* K_T - omega^2 G (N11) on the analysed pattern */
+        st = rs_solver_set_stiffness(w->solver, w->kt);
+        if (st == RS_OK) st = rs_solver_factorize(w->solver, omega);
+        if (st != RS_OK) return st;
+        for (size_t k = 0; k < n; k++) w->rhs[k] = -w->res[k];
+        st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
+        if (st != RS_OK) return st;
+        w->iterations++;
+        for (int i = 0; i < m->n_node; i++) {
+            for (int c = 0; c < 3; c++) w->ut[3 * i + c] += w->du[6 * i + c];
+            double q[9], r[9];
+            rot_exp(w->du + 6 * i + 3, q); /* spin update R <- exp(S(dw)) R (N2) */
+            mul3(q, w->rot + 9 * i, r);
+            memcpy(w->rot + 9 * i, r, sizeof r);
+        }
+        for (int k = 0; k < m->n_fixed; k++) {
+            w->fixcur[k] += w->dfix[k];
+            w->dfix[k] = 0.0;
+        }
+        pending = 0;
+    }
+}
+
+static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, rs_diag *d)
+{
+    nl_work *w = calloc(1, sizeof *w);
+    if (!w) {
+        rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear solver");
+        return NULL;
+    }
+    w->m = m;
+    w->d = d;
+    if (opt)
+        w->opt = *opt;
+    else
+        rs_nl_options_default(&w->opt);
+    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &w->sec);
+    if (rs_model_helix_elements(m, s, &w->n_elem, &w->elem, d) != RS_OK) {
+        nl_free(w);
+        return NULL;
+    }
+    size_t n = (size_t)m->n_dof, nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
+    w->t0 = malloc((size_t)w->n_elem * 9 * sizeof *w->t0);
+    w->ut = malloc(3 * nn * sizeof *w->ut);
+    w->rot = malloc(9 * nn * sizeof *w->rot);
+    w->s_ut = malloc(3 * nn * sizeof *w->s_ut);
+    w->s_rot = malloc(9 * nn * sizeof *w->s_rot);
+    w->fixcur = calloc(nf, sizeof *w->fixcur);
+    w->s_fix = calloc(nf, sizeof *w->s_fix);
+    w->dfix = calloc(nf, sizeof *w->dfix);
+    w->rprev = calloc(nf, sizeof *w->rprev);
+    w->fint = malloc(n * sizeof *w->fint);
+    w->fext = malloc(n * sizeof *w->fext);
+    w->res = malloc(n * sizeof *w->res);
+    w->du = malloc(n * sizeof *w->du);
+    w->xp = malloc(n * sizeof *w->xp);
+    w->rhs = malloc(n * sizeof *w->rhs);
+    w->kt = rs_triplet_alloc(m->n_dof, (size_t)w->n_elem * 78 + 16);
+    if (!w->t0 || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->s_fix || !w->dfix || !w->rprev ||
+        !w->fint || !w->fext || !w->res || !w->du || !w->xp || !w->rhs || !w->kt) {
+        rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear solver (%d dofs)", m->n_dof);
+        nl_free(w);
+        return NULL;
+    }
+    for (int e = 0; e < w->n_elem; e++) {
+        int a = w->elem[2 * e], b = w->elem[2 * e + 1];
+        double ref[3];
+        rs_model_beam_reference(m, a, b, ref);
+        rs_beam_frame(m->node_xyz + 3 * a, m->node_xyz + 3 * b, ref, w->t0 + 9 * e);
+    }
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (size_t i = 0; i < nn; i++)
+        for (int c = 0; c < 3; c++) {
+            lo[c] = fmin(lo[c], m->node_xyz[3 * i + c]);
+            hi[c] = fmax(hi[c], m->node_xyz[3 * i + c]);
+        }
+    w->lref = sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    /* the tangent at the reference state is the linear K (N12); its full
+     * element blocks fix the pattern of every later tangent */
+    nl_reset(w);
+    int st = nl_assemble(w, 1);
+    if (st == RS_OK) {
+        w->solver = rs_solver_alloc(w->kt, m->G, m->fixed, m->n_fixed, d);
+        st = w->solver ? rs_solver_analyze(w->solver) : RS_ERR_NOMEM;
+    }
+    if (st != RS_OK) {
+        nl_free(w);
+        return NULL;
+    }
+    return w;
+}
+
+/* March a load parameter from p0 to p1 (stage 1: lambda at omega = 0; stage
+ * 2: omega at lambda = 1), cutting the step on failure.  Returns RS_OK,
+ * RS_CRITICAL (a step could not be completed because the tangent lost
+ * positive definiteness, or the equilibrium reached is unstable),
+ * RS_ERR_NUMERIC (no convergence), RS_ERR_NOMEM. */
+static int nl_march(nl_work *w, int stage, double p0, double p1, double z_a, const double *f_dead, int check_end)
+{
+    double p = p0, h = stage == 1 ? (p1 - p0) / (w->opt.load_steps > 0 ? w->opt.load_steps : 1) : p1 - p0;
+    int cuts = 0, last = RS_OK;
+    if (p1 == p0) { /* nothing to step: just converge (and check) here */
+        int iters;
+        last = nl_newton(w, stage, stage == 1 ? 0.0 : p1, z_a, stage == 1 ? p1 : 1.0, f_dead, check_end, &iters);
+        return last == NL_UNSTABLE ? RS_CRITICAL : last;
+    }
+    while (p < p1) {
+        double next = p + h >= p1 - 1e-12 * fabs(p1) ? p1 : p + h;
+        int is_end = next == p1, iters = 0;
+        nl_save(w, 0);
+        double omega = stage == 1 ? 0.0 : next, lambda = stage == 1 ? next : 1.0;
+        int st = nl_newton(w, stage, omega, z_a, lambda, f_dead, is_end && check_end, &iters);
+        if (st == RS_OK) {
+            p = next;
+            if (iters <= 4) h *= 2.0;
+            continue;
+        }
+        if (st == RS_ERR_NOMEM) return st;
+        if (st == NL_UNSTABLE && is_end) return RS_CRITICAL; /* equilibrium exists but is unstable */
+        last = st;
+        nl_save(w, 1);
+        if (++cuts > w->opt.max_cuts) return last == RS_ERR_NUMERIC ? RS_ERR_NUMERIC : RS_CRITICAL;
+        h *= 0.5;
+    }
+    return RS_OK;
+}
+
+/* The point result from the last converged residual evaluation. */
+static void nl_point(const nl_work *w, double omega, double z_a, rs_model_point *pt, double *r)
+{
+    const rs_model *m = w->m;
+    for (int k = 0; k < m->n_fixed; k++) r[k] = w->res[m->fixed[k]];
+    rs_model_seat_loads(m, r, z_a, pt);
+    pt->status = RS_OK;
+    pt->omega = omega;
+    pt->z_a = z_a;
+    pt->failed_dof = -1;
+    for (int c = 0; c < 3; c++) pt->centrifugal[c] = 0.0;
+    for (int k = 0; k < m->n_dof; k++)
+        if (k % 6 < 3) pt->centrifugal[k % 6] += w->fext[k];
+}
+
+static void nl_displacement(const nl_work *w, double *u)
+{
+    for (int i = 0; i < w->m->n_node; i++) {
+        for (int c = 0; c < 3; c++) u[6 * i + c] = w->ut[3 * i + c];
+        rot_log(w->rot + 9 * i, u + 6 * i + 3);
+    }
+}
+
+static int mark_point(nl_work *w, int st, double omega, double z_a, rs_model_point *pt)
+{
+    memset(pt, 0, sizeof *pt);
+    pt->omega = omega;
+    pt->z_a = z_a;
+    pt->failed_dof = -1;
+    if (st == RS_CRITICAL) {
+        pt->status = RS_CRITICAL;
+        pt->failed_dof = rs_solver_failed_dof(w->solver);
+        return RS_OK;
+    }
+    pt->status = RS_ERR_NUMERIC;
+    rs_diag_warning(w->d, NULL, 0, NULL,
+                    "nonlinear solution: Newton did not converge at %.6g rad/s, z_a = %.6g mm (step cut %d times)",
+                    omega, z_a * 1e3, w->opt.max_cuts);
+    return RS_OK;
+}
+
+int rs_model_solve_nonlinear(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, double omega,
+                             double z_a, const double *f_dead, double *u, rs_model_point *pt, rs_diag *d)
+{
+    nl_work *w = nl_alloc(m, s, opt, d);
+    if (!w) return RS_ERR_INPUT;
+    double *r = malloc(((size_t)m->n_fixed + 1) * sizeof *r);
+    int st = r ? RS_OK : RS_ERR_NOMEM;
+    if (st == RS_OK) st = nl_march(w, 1, 0.0, 1.0, z_a, f_dead, omega == 0.0);
+    if (st == RS_OK && omega != 0.0) st = nl_march(w, 2, 0.0, omega, z_a, f_dead, 1);
+    if (st == RS_OK) {
+        nl_point(w, omega, z_a, pt, r);
+        if (u) nl_displacement(w, u);
+    } else if (st == RS_CRITICAL || st == RS_ERR_NUMERIC) {
+        st = mark_point(w, st, omega, z_a, pt);
+        if (u)
+            for (int k = 0; k < m->n_dof; k++) u[k] = NAN;
+    }
+    if (opt && opt->stats) opt->stats->iterations = w->iterations;
+    free(r);
+    nl_free(w);
+    return st;
+}
+
+int rs_model_sweep_nonlinear(const rs_model *m, const rs_spring *s, int n_speed, const double *omega, int n_offset,
+                             const double *z_a, rs_model_point *out, rs_diag *d)
+{
+    return rs_model_sweep_nonlinear_opt(m, s, NULL, n_speed, omega, n_offset, z_a, out, d);
+}
+
+int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, int n_speed,
+                                 const double *omega, int n_offset, const double *z_a, rs_model_point *out,
+                                 rs_diag *d)
+{
+    for (int i = 0; i < n_speed; i++)
+        if (!(omega[i] >= 0.0) || !isfinite(omega[i])) {
+            rs_diag_error(d, NULL, 0, NULL, "nonlinear sweep: speeds must be finite and >= 0 (got %g rad/s)",
+                          omega[i]);
+            return RS_ERR_INPUT;
+        }
+    nl_work *w = nl_alloc(m, s, opt, d);
+    if (!w) return RS_ERR_INPUT;
+    int *order = malloc(((size_t)n_speed + 1) * sizeof *order);
+    double *r = malloc(((size_t)m->n_fixed + 1) * sizeof *r);
+    double *pre_ut = malloc((size_t)m->n_node * 3 * sizeof *pre_ut);
+    double *pre_rot = malloc((size_t)m->n_node * 9 * sizeof *pre_rot);
+    double *pre_fix = malloc(((size_t)m->n_fixed + 1) * sizeof *pre_fix);
+    int st = order && r && pre_ut && pre_rot && pre_fix ? RS_OK : RS_ERR_NOMEM;
+    if (st != RS_OK) rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
+    /* speeds in increasing order (insertion sort of the indices: sweeps are
+     * short), each continued from the previous one */
+    for (int i = 0; st == RS_OK && i < n_speed; i++) {
+        int q = i;
+        for (; q > 0 && omega[order[q - 1]] > omega[i]; q--) order[q] = order[q - 1];
+        order[q] = i;
+    }
+    /* stage 1, once: the precompression (no load depends on z_a at rest) */
+    int pre = st == RS_OK ? nl_march(w, 1, 0.0, 1.0, 0.0, NULL, 1) : st;
+    if (pre == RS_ERR_NOMEM) st = pre;
+    if (st == RS_OK && pre == RS_OK) {
+        memcpy(pre_ut, w->ut, (size_t)m->n_node * 3 * sizeof *pre_ut);
+        memcpy(pre_rot, w->rot, (size_t)m->n_node * 9 * sizeof *pre_rot);
+        memcpy(pre_fix, w->fixcur, ((size_t)m->n_fixed + 1) * sizeof *pre_fix);
+    } else if (st == RS_OK)
+        rs_diag_warning(d, NULL, 0, NULL, "nonlinear solution: the precompression itself %s",
+                        pre == RS_CRITICAL ? "makes the spring unstable (buckling)" : "did not converge");
+    for (int j = 0; st == RS_OK && j < n_offset; j++) {
+        int dead = pre; /* once a speed fails, the faster ones of this offset fail too */
+        double w_prev = 0.0;
+        if (pre == RS_OK) {
+            memcpy(w->ut, pre_ut, (size_t)m->n_node * 3 * sizeof *pre_ut);
+            memcpy(w->rot, pre_rot, (size_t)m->n_node * 9 * sizeof *pre_rot);
+            memcpy(w->fixcur, pre_fix, ((size_t)m->n_fixed + 1) * sizeof *pre_fix);
+        }
+        for (int q = 0; q < n_speed; q++) {
+            int i = order[q];
+            rs_model_point *pt = &out[(size_t)i * (size_t)n_offset + (size_t)j];
+            int ps = dead;
+            if (ps == RS_OK) {
+                ps = omega[i] == w_prev ? nl_march(w, 2, w_prev, w_prev, z_a[j], NULL, 1)
+                                        : nl_march(w, 2, w_prev, omega[i], z_a[j], NULL, 1);
+                if (ps == RS_ERR_NOMEM) {
+                    st = ps;
+                    break;
+                }
+            }
+            if (ps == RS_OK) {
+                nl_point(w, omega[i], z_a[j], pt, r);
+                w_prev = omega[i];
+            } else {
+                mark_point(w, ps, omega[i], z_a[j], pt);
+                dead = ps;
+            }
+        }
+    }
+    if (opt && opt->stats) opt->stats->iterations = w->iterations;
+    free(order);
+    free(r);
+    free(pre_ut);
+    free(pre_rot);
+    free(pre_fix);
+    nl_free(w);
+    return st;
+}

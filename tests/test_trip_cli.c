@@ -1,0 +1,210 @@
+/* test_trip_cli.c: trip cases and the trip, sweep and adjust commands */
+/* SPDX-License-Identifier: MIT */
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_trip_case.h"
+#include "rs_test.h"
+
+static const char *trip_case(void)
+{
+    static char path[4096];
+    snprintf(path, sizeof path, "%s", rs_test_source_path("cases/trip.cfg"));
+    return path;
+}
+
+/* Value of key in a key,value,unit summary file; NAN if absent or empty. */
+static double summary_value(const char *path, const char *key, char *text, size_t len)
+{
+    FILE *f = fopen(path, "r");
+    char line[512];
+    double v = NAN;
+    while (f && fgets(line, sizeof line, f)) {
+        size_t k = strlen(key);
+        if (strncmp(line, key, k) || line[k] != ',') continue;
+        char *val = line + k + 1, *comma = strchr(val, ',');
+        if (comma) *comma = '\0';
+        if (text) snprintf(text, len, "%s", val);
+        char *end;
+        double x = strtod(val, &end);
+        if (end != val) v = x;
+    }
+    if (f) fclose(f);
+    return v;
+}
+
+START_TEST(shipped_trip_case)
+{
+    const char *dir = rs_test_tmpdir();
+    char sum[512], csv[512], fig[512];
+    snprintf(sum, sizeof sum, "%s/s.csv", dir);
+    snprintf(csv, sizeof csv, "%s/t.csv", dir);
+    snprintf(fig, sizeof fig, "%s/f.png", dir);
+    const char *args[] = {"trip", trip_case(), "--summary", sum, "--csv", csv, "--plot", fig, NULL};
+    char *out = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, &out, NULL), 0);
+    ck_assert_ptr_nonnull(strstr(out, "Static onsets"));
+    free(out);
+    const char *keys[] = {"inner_onset_rpm", "pair_seated_onset_rpm", "pair_at_top_onset_rpm", "paper_trip_rpm",
+                          "dynamic_trip_rpm"};
+    double v[5];
+    for (int i = 0; i < 5; i++) {
+        v[i] = summary_value(sum, keys[i], NULL, 0);
+        ck_assert_msg(isfinite(v[i]) && v[i] > 1000 && v[i] < 10000, "%s = %g", keys[i], v[i]);
+    }
+    char seq[64] = "";
+    summary_value(sum, "sequence", seq, sizeof seq);
+    ck_assert_str_eq(seq, "inner_first_then_both");
+    /* the design: the inner plunger first, then the pair, which is free to go once the inner is at the top */
+    ck_assert(v[1] > v[0] && v[2] < v[0]);
+    /* with the spindle accelerating, both trip speeds lie above the inner onset */
+    ck_assert(v[3] >= v[0] && v[4] >= v[0]);
+    ck_assert(rs_test_exists(fig) && rs_test_exists(csv));
+}
+END_TEST
+
+START_TEST(bad_trip_cases)
+{
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", rs_test_source_path("tests/data"));
+    DIR *dp = opendir(dir);
+    ck_assert_ptr_nonnull(dp);
+    struct dirent *e;
+    int n = 0;
+    while ((e = readdir(dp))) {
+        size_t len = strlen(e->d_name);
+        if (strncmp(e->d_name, "bad_trip_", 9) || strcmp(e->d_name + len - 4, ".cfg")) continue;
+        char cfg[4400], errf[4400], want[1024] = "", line[5500], sum[512];
+        snprintf(cfg, sizeof cfg, "%s/%s", dir, e->d_name);
+        snprintf(errf, sizeof errf, "%s/%.*s.err", dir, (int)(len - 4), e->d_name);
+        FILE *f = fopen(errf, "r");
+        ck_assert_msg(f != NULL, "%s has no .err", e->d_name);
+        ck_assert(fgets(want, sizeof want, f));
+        fclose(f);
+        want[strcspn(want, "\n")] = '\0';
+        snprintf(line, sizeof line, "%s%s", cfg, strstr(want, "FILE") + 4);
+        const char *out = rs_test_tmpdir();
+        snprintf(sum, sizeof sum, "%s/s.csv", out);
+        const char *args[] = {"trip", cfg, "--summary", sum, NULL};
+        char *err = NULL;
+        ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 1);
+        ck_assert_msg(err && strncmp(err, line, strlen(line)) == 0, "%s:\n  got  %s\n  want %s", e->d_name, err, line);
+        ck_assert_int_eq(rs_test_dir_entries(out), 0);
+        free(err);
+        n++;
+    }
+    closedir(dp);
+    ck_assert_int_ge(n, 8);
+}
+END_TEST
+
+START_TEST(no_trip_is_a_physics_refusal)
+{
+    const char *dir = rs_test_tmpdir();
+    char cfg[512];
+    snprintf(cfg, sizeof cfg, "%s/slow.cfg", dir);
+    FILE *in = fopen(trip_case(), "r"), *out = fopen(cfg, "w");
+    char line[1024];
+    while (fgets(line, sizeof line, in)) {
+        if (strstr(line, "spindle = {"))
+            fputs("spindle = { start = \"2000 rpm\"; acceleration = \"20 rad/s^2\"; end_speed = \"2500 rpm\"; };\n",
+                  out);
+        else
+            fputs(line, out);
+    }
+    fclose(in);
+    fclose(out);
+    const char *args[] = {"trip", cfg, NULL};
+    char *err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 5);
+    ck_assert_ptr_nonnull(strstr(err, "did not trip"));
+    free(err);
+}
+END_TEST
+
+static int read_sweep(const char *csv, double *x, double *y, int max)
+{
+    FILE *f = fopen(csv, "r");
+    char line[512];
+    int n = 0;
+    if (!f || !fgets(line, sizeof line, f)) return 0;
+    while (n < max && fgets(line, sizeof line, f)) {
+        double on, paper, dyn;
+        if (sscanf(line, "%lf,%lf,%lf,%lf", &x[n], &on, &paper, &dyn) == 4) y[n++] = dyn;
+    }
+    fclose(f);
+    return n;
+}
+
+START_TEST(sweep_trends)
+{
+    /* Fig. 14: trip speed rises with the inner spring's stiffness and falls with eccentricity */
+    const char *dir = rs_test_tmpdir();
+    char csv[512];
+    double x[16], y[16];
+    snprintf(csv, sizeof csv, "%s/k.csv", dir);
+    const char *a1[] = {"sweep", trip_case(), "--set", "springs.[0].rate=4.4 N/mm:5 N/mm:4", "--csv", csv, NULL};
+    ck_assert_int_eq(rs_test_run_cli(a1, NULL, NULL), 0);
+    int n = read_sweep(csv, x, y, 16);
+    ck_assert_int_eq(n, 4);
+    for (int i = 1; i < n; i++) ck_assert_msg(y[i] > y[i - 1], "rate %g: %g <= %g", x[i], y[i], y[i - 1]);
+    const char *a2[] = {"sweep", trip_case(), "--set", "inner_plunger.eccentricity=3.5 mm:4.5 mm:5", "--csv", csv, NULL};
+    ck_assert_int_eq(rs_test_run_cli(a2, NULL, NULL), 0);
+    n = read_sweep(csv, x, y, 16);
+    ck_assert_int_eq(n, 5);
+    for (int i = 1; i < n; i++) ck_assert_msg(y[i] < y[i - 1], "r_0 %g: %g >= %g", x[i], y[i], y[i - 1]);
+    const char *a3[] = {"sweep", trip_case(), "--set", "spindle.acceleration=5:50:4", "--csv", csv, NULL};
+    ck_assert_int_eq(rs_test_run_cli(a3, NULL, NULL), 0);
+    n = read_sweep(csv, x, y, 16);
+    for (int i = 1; i < n; i++) ck_assert_msg(y[i] > y[i - 1], "beta %g", x[i]);
+    const char *bad[] = {"sweep", trip_case(), "--set", "spindle.acceleration=5:50", NULL};
+    ck_assert_int_eq(rs_test_run_cli(bad, NULL, NULL), 2);
+    const char *none[] = {"sweep", trip_case(), "--set", "nosuch.group.key=1:2:3", NULL};
+    ck_assert_int_eq(rs_test_run_cli(none, NULL, NULL), 1);
+}
+END_TEST
+
+START_TEST(adjust_round_trip)
+{
+    /* target -> turns (rotspring adjust) -> trip speed recomputed here = target */
+    const char *args[] = {"adjust", trip_case(), "--target", "3400 rpm", NULL};
+    char *out = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, &out, NULL), 0);
+    const char *hit = strstr(out, "set the bushing to ");
+    ck_assert_ptr_nonnull(hit);
+    double turns = strtod(hit + strlen("set the bushing to "), NULL);
+    free(out);
+    ck_assert(turns < 0); /* a higher trip speed needs the plungers further in */
+    rs_diag *d = rs_diag_alloc();
+    rs_trip_case tc;
+    ck_assert_int_eq(rs_trip_case_load(trip_case(), NULL, 0, &tc, d), RS_OK);
+    rs_trip_case_apply_turns(&tc, turns);
+    tc.params.spring_2 = rs_trip_law_closed_form(&tc.springs[tc.inner_spring]);
+    tc.params.spring_1 = rs_trip_law_closed_form(&tc.springs[tc.outer_spring]);
+    rs_trip *t = rs_trip_alloc(&tc.params, d);
+    ck_assert_ptr_nonnull(t);
+    rs_trip_result r;
+    ck_assert_int_eq(rs_trip_run(t, &r, NULL), RS_OK);
+    ck_assert_rel(r.omega_trip / RS_RPM, 3400.0, 1e-5); /* turns printed to 6 decimals */
+    rs_trip_free(t);
+    rs_trip_case_free(&tc);
+    rs_diag_free(d);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("trip_cli");
+    TCase *tc = tcase_create("trip_cli");
+    tcase_set_timeout(tc, 300);
+    tcase_add_test(tc, shipped_trip_case);
+    tcase_add_test(tc, bad_trip_cases);
+    tcase_add_test(tc, no_trip_is_a_physics_refusal);
+    tcase_add_test(tc, sweep_trends);
+    tcase_add_test(tc, adjust_round_trip);
+    suite_add_tcase(s, tc);
+    return rs_test_main(s);
+}
