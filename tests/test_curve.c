@@ -8,26 +8,31 @@
 #include "rs_curve.h"
 #include "rs_test.h"
 
-static rs_spring inner_spring(void)
-{
-    rs_spring s = {.name = "inner", .wire_d = 1.6e-3, .mean_d = 12e-3, .n_active = 8, .n_dead = 1,
-                   .free_length = 40e-3, .installed_length = 34e-3, .youngs = 206e9, .poisson = 0.3,
+static rs_spring inner_spring(void) {
+    rs_spring s = {.name = "inner",
+                   .wire_d = 1.6e-3,
+                   .mean_d = 12e-3,
+                   .n_active = 8,
+                   .n_dead = 1,
+                   .free_length = 40e-3,
+                   .installed_length = 34e-3,
+                   .youngs = 206e9,
+                   .poisson = 0.3,
                    .density = 7850};
     rs_spring_derive(&s);
     return s;
 }
 
-static void linspace(double lo, double hi, int n, double *x)
-{
-    for (int i = 0; i < n; i++) x[i] = i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1);
+static void linspace(double lo, double hi, int n, double *x) {
+    for (int i = 0; i < n; i++)
+        x[i] = i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1);
 }
 
 /* A bar-model table of the inner spring: L' 30.85 .. 34.15 mm (3 mm travel
  * +- 5 %), z_in -17 .. 10 mm (axis inside, at and beyond the spring), speeds
  * uniform in omega^2 up to top_fraction of the FE critical speed. */
 static rs_curve *bar_table(const rs_spring *s, rs_model **mp, int elements, int nl, int ns, int np,
-                           double top_fraction, rs_diag *d)
-{
+                           double top_fraction, rs_diag *d) {
     rs_model *m = rs_model_build_1d(s, RS_MODEL_BAR, elements, RS_MASS_CONSISTENT, d);
     ck_assert_ptr_nonnull(m);
     double wc;
@@ -38,25 +43,25 @@ static rs_curve *bar_table(const rs_spring *s, rs_model **mp, int elements, int 
     snprintf(c->model, sizeof c->model, "bar, %d elements, consistent mass", elements);
     c->omega_c = wc;
     linspace(30.85e-3, 34.15e-3, nl, c->length);
-    for (int j = 0; j < ns; j++) c->speed[j] = top_fraction * wc * sqrt((double)j / (ns - 1));
+    for (int j = 0; j < ns; j++)
+        c->speed[j] = top_fraction * wc * sqrt((double)j / (ns - 1));
     linspace(-17e-3, 10e-3, np, c->z_in);
     ck_assert_int_eq(rs_curve_generate(m, c, NULL, NULL, d), RS_OK);
     *mp = m;
     return c;
 }
 
-static double table_scale(const rs_curve *c)
-{
+static double table_scale(const rs_curve *c) {
     double s = 0.0;
     size_t n = (size_t)c->n_length * (size_t)c->n_speed * (size_t)c->n_pos;
-    for (size_t p = 0; p < n; p++) s = fmax(s, fmax(fabs(c->c_in[p]), fabs(c->c_out[p])));
+    for (size_t p = 0; p < n; p++)
+        s = fmax(s, fmax(fabs(c->c_in[p]), fabs(c->c_out[p])));
     return s;
 }
 
 /* ---- generation --------------------------------------------------------------- */
 
-START_TEST(fe_critical_speed_near_closed_form)
-{
+START_TEST(fe_critical_speed_near_closed_form) {
     /* consistent mass overestimates frequencies: omega_c(FE) >= pi sqrt(k/m_s),
      * by O(h^2) (theory 3): pi^2/(12 n^2) ~ 2e-4 relative for n = 64 */
     rs_spring s = inner_spring();
@@ -77,8 +82,7 @@ START_TEST(fe_critical_speed_near_closed_form)
 }
 END_TEST
 
-START_TEST(grid_points_are_the_models_sweep)
-{
+START_TEST(grid_points_are_the_models_sweep) {
     rs_spring s = inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m;
@@ -90,7 +94,8 @@ START_TEST(grid_points_are_the_models_sweep)
     double worst = 0.0;
     for (int i = 0; i < c->n_length; i++) {
         rs_model_set_precompression(m, s.free_length - c->length[i]);
-        ck_assert_int_eq(rs_model_sweep(m, c->n_speed, c->speed, c->n_pos, c->z_in, pts, NULL, NULL, d), RS_OK);
+        ck_assert_int_eq(rs_model_sweep(m, c->n_speed, c->speed, c->n_pos, c->z_in, pts, NULL, NULL, d),
+                         RS_OK);
         for (int j = 0; j < c->n_speed; j++)
             for (int k = 0; k < c->n_pos; k++) {
                 const rs_model_point *pt = &pts[j * c->n_pos + k];
@@ -109,8 +114,7 @@ START_TEST(grid_points_are_the_models_sweep)
 }
 END_TEST
 
-START_TEST(fe_is_affine_in_length_and_position)
-{
+START_TEST(fe_is_affine_in_length_and_position) {
     /* linear FE: reactions = R_l l + R_z z_a + r_0 at fixed omega (theory 3), no
      * cross term; so is the closed form: C_a = k l - k (A + B) z_a - k B (L_0 - l).
      * Rounding of a solve with cond(K) ~ n^2 = 4e3 is ~1e-12 of the forces. */
@@ -151,8 +155,7 @@ START_TEST(fe_is_affine_in_length_and_position)
 }
 END_TEST
 
-START_TEST(between_grid_points_closed_form)
-{
+START_TEST(between_grid_points_closed_form) {
     /* Error budget at an off-grid point, relative to the larger seat force there:
      * - FE discretisation, measured at the grid points.  O(h^2): ~1e-4 at low
      *   speed for 64 elements; near the critical speed the forces go like
@@ -181,11 +184,12 @@ START_TEST(between_grid_points_closed_form)
             for (int k = 0; k < c->n_pos; k++) {
                 size_t p = rs_curve_index(c, i, j, k);
                 double l = s.free_length - c->length[i];
-                int st = rs_rotating_end_forces(s.rate, s.mass, l, c->z_in[k], c->z_in[k] + c->length[i], c->speed[j],
-                                                &cf->c_in[p], &cf->c_out[p]);
+                int st = rs_rotating_end_forces(s.rate, s.mass, l, c->z_in[k], c->z_in[k] + c->length[i],
+                                                c->speed[j], &cf->c_in[p], &cf->c_out[p]);
                 ck_assert(st == RS_OK || st == RS_LIFTOFF);
                 double local = fmax(fabs(cf->c_in[p]), fabs(cf->c_out[p]));
-                e_fe = fmax(e_fe, fmax(fabs(c->c_in[p] - cf->c_in[p]), fabs(c->c_out[p] - cf->c_out[p])) / local);
+                e_fe = fmax(e_fe,
+                            fmax(fabs(c->c_in[p] - cf->c_in[p]), fabs(c->c_out[p] - cf->c_out[p])) / local);
             }
     double e_int = 0.0, e_tot = 0.0, e_tot_low = 0.0;
     int n_q = 0;
@@ -210,10 +214,11 @@ START_TEST(between_grid_points_closed_form)
                 e_int = fmax(e_int, fmax(fabs(gin - ca), fabs(gout - ch)) / local);
                 n_q++;
             }
-    fprintf(stderr,
-            "curve: bar 64, 3 x 17 x 4 grid to 0.9 omega_c, %d off-grid queries, relative to the local force: "
-            "FE at the grid %.3g (bound %.3g), interpolation %.3g, total %.3g; total below 0.5 omega_c %.3g\n",
-            n_q, e_fe, fe_bound, e_int, e_tot, e_tot_low);
+    fprintf(
+        stderr,
+        "curve: bar 64, 3 x 17 x 4 grid to 0.9 omega_c, %d off-grid queries, relative to the local force: "
+        "FE at the grid %.3g (bound %.3g), interpolation %.3g, total %.3g; total below 0.5 omega_c %.3g\n",
+        n_q, e_fe, fe_bound, e_int, e_tot, e_tot_low);
     ck_assert_msg(e_fe <= fe_bound, "FE error %g > %g", e_fe, fe_bound);
     ck_assert_msg(e_int <= 1e-4, "interpolation error %g", e_int);
     ck_assert_msg(e_tot <= e_fe + e_int + 1e-12, "total %g > %g + %g", e_tot, e_fe, e_int);
@@ -225,8 +230,7 @@ START_TEST(between_grid_points_closed_form)
 }
 END_TEST
 
-START_TEST(generation_refuses_the_critical_speed)
-{
+START_TEST(generation_refuses_the_critical_speed) {
     rs_spring s = inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m = rs_model_build_1d(&s, RS_MODEL_BAR, 16, RS_MASS_CONSISTENT, d);
@@ -257,8 +261,7 @@ END_TEST
 /* Synthetic table on uneven axes; f(l, s = omega^2, z). */
 typedef double (*field_fn)(double l, double w, double z, int out);
 
-static rs_curve *synthetic(field_fn f)
-{
+static rs_curve *synthetic(field_fn f) {
     static const double lengths[] = {0.020, 0.021, 0.0235, 0.024, 0.026, 0.03};
     static const double speeds[] = {0.0, 40.0, 70.0, 100.0, 110.0, 150.0, 200.0};
     static const double zs[] = {-0.01, -0.004, 0.0, 0.007, 0.012};
@@ -278,19 +281,17 @@ static rs_curve *synthetic(field_fn f)
 }
 
 /* quadratic in each of l, omega^2 and z (tensor product) */
-static double quadratic(double l, double w, double z, int out)
-{
+static double quadratic(double l, double w, double z, int out) {
     double s = w * w * 1e-4, x = l * 100.0, y = z * 100.0;
-    return (1.0 + 0.5 * x - 0.2 * x * x) * (2.0 + s - 0.3 * s * s) * (out ? 3.0 - y + 0.25 * y * y : 1.5 + y * y);
+    return (1.0 + 0.5 * x - 0.2 * x * x) * (2.0 + s - 0.3 * s * s) *
+           (out ? 3.0 - y + 0.25 * y * y : 1.5 + y * y);
 }
 
-static double smooth(double l, double w, double z, int out)
-{
+static double smooth(double l, double w, double z, int out) {
     return 50.0 + 10.0 * exp(30.0 * l) * sin(1.0 + 0.01 * w + (out ? 0.3 : 0.0)) * cos(70.0 * z);
 }
 
-START_TEST(reproduces_quadratics)
-{
+START_TEST(reproduces_quadratics) {
     rs_curve *c = synthetic(quadratic);
     double worst = 0.0;
     for (int q = 0; q < 2000; q++) {
@@ -299,15 +300,15 @@ START_TEST(reproduces_quadratics)
         double z = -0.01 + 0.022 * fmod(q * 0.5698402910 + 0.3, 1.0);
         double fin, fout;
         ck_assert_int_eq(rs_curve_eval(c, l, w, z, &fin, &fout), RS_OK);
-        worst = fmax(worst, fmax(fabs(fin / quadratic(l, w, z, 0) - 1.0), fabs(fout / quadratic(l, w, z, 1) - 1.0)));
+        worst = fmax(worst,
+                     fmax(fabs(fin / quadratic(l, w, z, 0) - 1.0), fabs(fout / quadratic(l, w, z, 1) - 1.0)));
     }
     ck_assert_msg(worst < 1e-13, "quadratic not reproduced: %g relative", worst);
     rs_curve_free(c);
 }
 END_TEST
 
-START_TEST(pole_is_taken_out)
-{
+START_TEST(pole_is_taken_out) {
     /* F = q(s) / (1 - s/s_c), q quadratic in s = omega^2: reproduced exactly
      * when the table knows omega_c; without it, only approximately */
     rs_curve *c = synthetic(quadratic);
@@ -339,8 +340,7 @@ START_TEST(pole_is_taken_out)
 END_TEST
 
 /* One-sided difference quotients at t0 along axis a through (l, w, z). */
-static void quotients(const rs_curve *c, int a, double l, double w, double z, double h, double dq[2][2])
-{
+static void quotients(const rs_curve *c, int a, double l, double w, double z, double h, double dq[2][2]) {
     double p[3] = {l, w, z}, f0[2], fm[2], fp[2];
     ck_assert_int_eq(rs_curve_eval(c, p[0], p[1], p[2], &f0[0], &f0[1]), RS_OK);
     p[a] -= h;
@@ -353,8 +353,7 @@ static void quotients(const rs_curve *c, int a, double l, double w, double z, do
     }
 }
 
-START_TEST(interpolation_is_c1)
-{
+START_TEST(interpolation_is_c1) {
     /* Across interior nodes of each axis, at off-grid values of the others, the
      * left and right difference quotients differ by O(h f''): the jump shrinks
      * tenfold with h (a kink would leave a jump that does not shrink), and at
@@ -379,24 +378,26 @@ START_TEST(interpolation_is_c1)
             ck_assert_int_eq(rs_curve_eval(c, pl[0], pl[1], pl[2], &fl[0], &fl[1]), RS_OK);
             ck_assert_int_eq(rs_curve_eval(c, pr[0], pr[1], pr[2], &fr[0], &fr[1]), RS_OK);
             for (int e = 0; e < 2; e++) {
-                double slope = fabs(fr[e] - fl[e]) / (axis[a][node + 1] - axis[a][node - 1]) + 1e-3 * 50.0 / range[a];
+                double slope =
+                    fabs(fr[e] - fl[e]) / (axis[a][node + 1] - axis[a][node - 1]) + 1e-3 * 50.0 / range[a];
                 double j5 = fabs(dq5[e][1] - dq5[e][0]), j6 = fabs(dq6[e][1] - dq6[e][0]);
                 worst_rel = fmax(worst_rel, j6 / slope);
                 worst_ratio = fmax(worst_ratio, j6 / (j5 + 1e-300));
-                ck_assert_msg(j6 <= 1e-4 * slope, "axis %d node %d: slope jumps %g (left %g, right %g)", a, node, j6,
-                              dq6[e][0], dq6[e][1]);
-                ck_assert_msg(j6 <= 0.15 * j5 + 1e-9 * slope, "axis %d node %d: jump %g at h, %g at h/10", a, node,
-                              j5, j6);
+                ck_assert_msg(j6 <= 1e-4 * slope, "axis %d node %d: slope jumps %g (left %g, right %g)", a,
+                              node, j6, dq6[e][0], dq6[e][1]);
+                ck_assert_msg(j6 <= 0.15 * j5 + 1e-9 * slope, "axis %d node %d: jump %g at h, %g at h/10", a,
+                              node, j5, j6);
             }
         }
-    fprintf(stderr, "curve: C1 check: slope jump across a node at h = 1e-6 range: %.2g of the slope; "
-            "jump(h/10)/jump(h) <= %.3f\n", worst_rel, worst_ratio);
+    fprintf(stderr,
+            "curve: C1 check: slope jump across a node at h = 1e-6 range: %.2g of the slope; "
+            "jump(h/10)/jump(h) <= %.3f\n",
+            worst_rel, worst_ratio);
     rs_curve_free(c);
 }
 END_TEST
 
-START_TEST(refuses_to_extrapolate)
-{
+START_TEST(refuses_to_extrapolate) {
     rs_curve *c = synthetic(smooth);
     double l0 = c->length[0], l1 = c->length[5], w1 = c->speed[6], z0 = c->z_in[0], z1 = c->z_in[4];
     double fin = 7.0, fout = 8.0;
@@ -405,10 +406,18 @@ START_TEST(refuses_to_extrapolate)
     ck_assert_int_eq(rs_curve_eval(c, l1, w1, z1, &fin, &fout), RS_OK);
     ck_assert_rel(fin, smooth(l1, w1, z1, 0), 1e-14);
     const double bad[][3] = {
-        {l0 * (1 - 1e-12), 100, 0},  {l1 * (1 + 1e-12), 100, 0}, {0.025, -1e-9, 0},
-        {0.025, w1 * (1 + 1e-12), 0}, {0.025, 100, z0 - 1e-12},  {0.025, 100, z1 + 1e-12},
-        {NAN, 100, 0},               {0.025, NAN, 0},            {0.025, 100, NAN},
-        {INFINITY, 100, 0},          {0.025, -INFINITY, 0},      {0.025, 100, INFINITY},
+        {l0 * (1 - 1e-12), 100, 0},
+        {l1 * (1 + 1e-12), 100, 0},
+        {0.025, -1e-9, 0},
+        {0.025, w1 * (1 + 1e-12), 0},
+        {0.025, 100, z0 - 1e-12},
+        {0.025, 100, z1 + 1e-12},
+        {NAN, 100, 0},
+        {0.025, NAN, 0},
+        {0.025, 100, NAN},
+        {INFINITY, 100, 0},
+        {0.025, -INFINITY, 0},
+        {0.025, 100, INFINITY},
     };
     for (size_t q = 0; q < sizeof bad / sizeof bad[0]; q++) {
         fin = 7.0;
@@ -442,11 +451,11 @@ START_TEST(refuses_to_extrapolate)
 }
 END_TEST
 
-START_TEST(negative_force_is_liftoff)
-{
+START_TEST(negative_force_is_liftoff) {
     rs_curve *c = synthetic(smooth);
     size_t n = (size_t)c->n_length * (size_t)c->n_speed * (size_t)c->n_pos;
-    for (size_t p = 0; p < n; p++) c->c_in[p] -= 100.0; /* the inward seat would pull */
+    for (size_t p = 0; p < n; p++)
+        c->c_in[p] -= 100.0; /* the inward seat would pull */
     double fin, fout;
     ck_assert_int_eq(rs_curve_eval(c, 0.025, 50.0, 0.001, &fin, &fout), RS_LIFTOFF);
     ck_assert(fin < 0.0 && isfinite(fin) && fout > 0.0);
@@ -456,8 +465,7 @@ END_TEST
 
 /* ---- CSV -------------------------------------------------------------------- */
 
-START_TEST(write_read_round_trip)
-{
+START_TEST(write_read_round_trip) {
     rs_spring s = inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m;
@@ -503,20 +511,23 @@ START_TEST(write_read_round_trip)
 }
 END_TEST
 
-START_TEST(bad_files_name_file_and_line)
-{
+START_TEST(bad_files_name_file_and_line) {
     static const struct {
         const char *file;
         const char *message; /* expected after "PATH" */
     } cases[] = {
-        {"bad_curve_truncated.csv", ":19: error: expected 5 numbers (length_m,speed_rad_s,z_in_m,c_in_N,c_out_N), got 2 fields"},
+        {"bad_curve_truncated.csv",
+         ":19: error: expected 5 numbers (length_m,speed_rad_s,z_in_m,c_in_N,c_out_N), got 2 fields"},
         {"bad_curve_short.csv", ":16: error: grid: 9 data rows, but the header's grid 2 x 2 x 3"},
         {"bad_curve_word.csv", ":12: error: z_in_m: \"0.02two\" is not a number"},
-        {"bad_curve_irregular.csv", ":15: error: grid: row at (0.034000000000000002, 0, 0.022499999999999999)"},
+        {"bad_curve_irregular.csv",
+         ":15: error: grid: row at (0.034000000000000002, 0, 0.022499999999999999)"},
         {"bad_curve_nan.csv", ":17: error: c_in_N: \"nan\" is not a finite number"},
         {"bad_curve_no_header.csv", ":7: error: header: expected the column header row"},
-        {"bad_curve_no_grid.csv", ":6: error: header: missing the \"# speeds: N from MIN to MAX rad/s\" line"},
-        {"bad_curve_decreasing.csv", ":11: error: grid: speed_rad_s 0 after 300: the speeds must increase strictly"},
+        {"bad_curve_no_grid.csv",
+         ":6: error: header: missing the \"# speeds: N from MIN to MAX rad/s\" line"},
+        {"bad_curve_decreasing.csv",
+         ":11: error: grid: speed_rad_s 0 after 300: the speeds must increase strictly"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         char path[4200], want[4400];
@@ -528,9 +539,11 @@ START_TEST(bad_files_name_file_and_line)
         ck_assert_msg(st == RS_ERR_INPUT, "%s: status %d", cases[i].file, st);
         ck_assert_ptr_null(c);
         int found = 0;
-        for (int k = 0; k < d->n; k++) found |= strncmp(d->text[k], want, strlen(want)) == 0;
+        for (int k = 0; k < d->n; k++)
+            found |= strncmp(d->text[k], want, strlen(want)) == 0;
         if (!found)
-            for (int k = 0; k < d->n; k++) fprintf(stderr, "  got: %s\n", d->text[k]);
+            for (int k = 0; k < d->n; k++)
+                fprintf(stderr, "  got: %s\n", d->text[k]);
         ck_assert_msg(found, "%s: no message \"%s\"", cases[i].file, want);
         rs_diag_free(d);
     }
@@ -559,16 +572,14 @@ static const char trip_case[] =
     "                  spring = \"outer\"; spring_inner_end = \"15 mm\"; };\n"
     "spindle = { start = \"3000 rpm\"; acceleration = [\"100 rpm/s\"]; };\n";
 
-static void write_case(const char *path)
-{
+static void write_case(const char *path) {
     FILE *f = fopen(path, "w");
     ck_assert_ptr_nonnull(f);
     fputs(trip_case, f);
     fclose(f);
 }
 
-START_TEST(cli_writes_a_table)
-{
+START_TEST(cli_writes_a_table) {
     const char *dir = rs_test_tmpdir();
     char cfg[4200], csv[4200];
     snprintf(cfg, sizeof cfg, "%s/trip.cfg", dir);
@@ -620,8 +631,7 @@ START_TEST(cli_writes_a_table)
 }
 END_TEST
 
-START_TEST(cli_usage_and_input_errors)
-{
+START_TEST(cli_usage_and_input_errors) {
     const char *dir = rs_test_tmpdir();
     char cfg[4200], csv[4200];
     snprintf(cfg, sizeof cfg, "%s/trip.cfg", dir);
@@ -656,8 +666,7 @@ START_TEST(cli_usage_and_input_errors)
 }
 END_TEST
 
-static Suite *curve_suite(void)
-{
+static Suite *curve_suite(void) {
     Suite *s = suite_create("curve");
     TCase *gen = tcase_create("generate");
     tcase_add_test(gen, fe_critical_speed_near_closed_form);

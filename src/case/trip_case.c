@@ -16,7 +16,7 @@ static const char *const outer_keys[] = {"mass", "eccentricity", "stroke", "fric
                                          "spring_inner_end", NULL};
 static const char *const spindle_keys[] = {"start", "acceleration", "end_speed", NULL};
 static const char *const adjust_keys[] = {"thread_pitch", "turns", "target", NULL};
-static const char *const sim_keys[] = {"rtol", "output_step", "max_wall_time", NULL};
+static const char *const sim_keys[] = {"rtol", "output_step", "max_wall_time", "end_time", "creep_fraction", NULL};
 
 int rs_trip_case_spring(const rs_trip_case *tc, const char *name)
 {
@@ -278,9 +278,14 @@ static int read_simulation(rs_reader *r, const config_setting_t *root, rs_trip_c
           RS_OK;
     ok &= rs_cfg_quantity(r, g, "simulation", "max_wall_time", RS_DIM_TIME, 0, p->max_wall, &p->max_wall,
                           NULL) == RS_OK;
-    if (ok && (p->rtol < 0 || p->rtol > 1e-2 || p->dt_out < 0 || p->max_wall < 0)) {
+    ok &= rs_cfg_quantity(r, g, "simulation", "end_time", RS_DIM_TIME, 0, p->t_end, &p->t_end, NULL) == RS_OK;
+    ok &= rs_cfg_quantity(r, g, "simulation", "creep_fraction", RS_DIM_NONE, 0, p->creep_fraction,
+                          &p->creep_fraction, NULL) == RS_OK;
+    if (ok && (p->rtol < 0 || p->rtol > 1e-2 || p->dt_out < 0 || p->max_wall < 0 || p->t_end < 0 ||
+               p->creep_fraction < 0 || p->creep_fraction >= 1)) {
         rs_diag_error(r->diag, r->path, rs_cfg_line(g), "simulation",
-                      "rtol must lie in (0, 0.01], output_step and max_wall_time must be positive");
+                      "rtol must lie in (0, 0.01], creep_fraction in [0, 1); output_step, end_time and "
+                      "max_wall_time must be positive");
         ok = 0;
     }
     return ok ? RS_OK : RS_ERR_INPUT;

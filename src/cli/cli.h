@@ -23,6 +23,8 @@ int rs_cli_usage_error(rs_diag *d, const char *command, const char *fmt, ...)
 /* Parse a positive integer option value; RS_OK or a usage error. */
 int rs_cli_parse_int(rs_diag *d, const char *command, const char *option, const char *text, int min,
                      int max, int *out);
+/* A speed for a table column: "%14.4f", or "-" when it is not finite (never "nan"). */
+const char *rs_cli_cell(char *buf, size_t len, double v);
 /* Progress on stderr for long runs, only when stderr is a terminal. */
 void rs_cli_progress(void *ctx, int done, int total);
 

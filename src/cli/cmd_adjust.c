@@ -112,11 +112,12 @@ int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
     for (int i = 0; i < n && status == RS_OK; i++) {
         double w;
         int early = 0;
+        char cell[32];
         x[i] = tc.turns[i];
         status = trip_at(&tc, a.method, x[i], &w, &early, d);
         y[i] = w / RS_RPM;
         if (status == RS_OK)
-            printf("  %10.4f %12.4f %14.4f%s\n", x[i], x[i] * tc.thread_pitch * 1e3, y[i],
+            printf("  %10.4f %12.4f %s%s\n", x[i], x[i] * tc.thread_pitch * 1e3, rs_cli_cell(cell, sizeof cell, y[i]),
                    !isfinite(w) ? "  (no trip)" : early ? "  (onset below spindle.start: trips as soon as it starts)" : "");
     }
     int solved = 0;

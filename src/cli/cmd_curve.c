@@ -13,13 +13,13 @@
 #include "rs_trip_case.h"
 
 #define CMD "curve"
-#define BAR_ELEMENTS 64       /* bar: within ~1e-4 of the closed form (theory 3, O(h^2)) */
-#define DEFAULT_SPEEDS 25     /* uniform in omega^2: ~3e-6 interpolation error at 0.9 omega_c */
-#define DEFAULT_LENGTHS 5     /* the linear FE is affine in L': any count >= 2 is exact */
-#define DEFAULT_POSITIONS 5   /* ... and in z_in */
-#define MARGIN 0.05           /* of each travel, added on both sides of the ranges */
-#define TOP_FRACTION 0.9      /* of the FE critical speed: the highest speed tabulated */
-#define START_FACTOR 2.1      /* default top: 2 x spindle.start + 5 % */
+#define BAR_ELEMENTS 64     /* bar: within ~1e-4 of the closed form (theory 3, O(h^2)) */
+#define DEFAULT_SPEEDS 25   /* uniform in omega^2: ~3e-6 interpolation error at 0.9 omega_c */
+#define DEFAULT_LENGTHS 5   /* the linear FE is affine in L': any count >= 2 is exact */
+#define DEFAULT_POSITIONS 5 /* ... and in z_in */
+#define MARGIN 0.05         /* of each travel, added on both sides of the ranges */
+#define TOP_FRACTION 0.9    /* of the FE critical speed: the highest speed tabulated */
+#define START_FACTOR 2.1    /* default top: 2 x spindle.start + 5 % */
 
 typedef struct {
     const char *case_path;
@@ -31,19 +31,20 @@ typedef struct {
     int n_speed, n_length, n_pos;
 } curve_args;
 
-static int parse_args(int argc, char **argv, curve_args *a, rs_diag *d)
-{
+static int parse_args(int argc, char **argv, curve_args *a, rs_diag *d) {
     memset(a, 0, sizeof *a);
     a->model = "bar";
     a->n_speed = DEFAULT_SPEEDS;
     a->n_length = DEFAULT_LENGTHS;
     a->n_pos = DEFAULT_POSITIONS;
-    static const char *const with_value[] = {"--spring", "-o",     "--output", "--model", "--elements",
-                                             "--speeds", "--lengths", "--positions", "--max-speed", NULL};
+    static const char *const with_value[] = {"--spring",    "-o",       "--output",  "--model",
+                                             "--elements",  "--speeds", "--lengths", "--positions",
+                                             "--max-speed", NULL};
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         int takes = 0;
-        for (int k = 0; with_value[k]; k++) takes |= !strcmp(arg, with_value[k]);
+        for (int k = 0; with_value[k]; k++)
+            takes |= !strcmp(arg, with_value[k]);
         if (takes) {
             const char *val = i + 1 < argc ? argv[i + 1] : NULL;
             if (!val) return rs_cli_usage_error(d, CMD, "%s needs a value", arg);
@@ -72,14 +73,12 @@ static int parse_args(int argc, char **argv, curve_args *a, rs_diag *d)
     if (strcmp(a->model, "bar") && strcmp(a->model, "helix"))
         return rs_cli_usage_error(d, CMD, "--model expects bar or helix (got \"%s\")", a->model);
     double points = (double)a->n_speed * a->n_length * a->n_pos;
-    if (points > 1e7)
-        return rs_cli_usage_error(d, CMD, "%g grid points is too many (at most 1e7)", points);
+    if (points > 1e7) return rs_cli_usage_error(d, CMD, "%g grid points is too many (at most 1e7)", points);
     return RS_OK;
 }
 
 /* --spring names no spring of the case: list them, suggest the nearest. */
-static int unknown_spring(const rs_trip_case *tc, const char *name, rs_diag *d)
-{
+static int unknown_spring(const rs_trip_case *tc, const char *name, rs_diag *d) {
     char list[512] = "";
     int best = -1, best_dist = 1 << 30;
     for (int i = 0; i < tc->n_springs; i++) {
@@ -97,31 +96,29 @@ static int unknown_spring(const rs_trip_case *tc, const char *name, rs_diag *d)
     return rs_cli_usage_error(d, CMD, "--spring: no spring \"%s\" in %s (springs: %s)", name, tc->path, list);
 }
 
-static double now(void)
-{
+static double now(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void linspace(double lo, double hi, int n, double *x)
-{
-    for (int i = 0; i < n; i++) x[i] = i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1);
+static void linspace(double lo, double hi, int n, double *x) {
+    for (int i = 0; i < n; i++)
+        x[i] = i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1);
 }
 
 /* The speed grid, uniform in omega^2 (docs/curves.md 3: the interpolation
  * variable; it puts the nodes closer where the forces curve up toward the
  * critical speed). */
-static void speed_grid(double top, int n, double *w)
-{
-    for (int j = 0; j < n; j++) w[j] = j == n - 1 ? top : top * sqrt((double)j / (n - 1));
+static void speed_grid(double top, int n, double *w) {
+    for (int j = 0; j < n; j++)
+        w[j] = j == n - 1 ? top : top * sqrt((double)j / (n - 1));
 }
 
 /* The FE model of spring s; *desc describes it.  mesh (helix only) must
  * outlive the model. */
 static rs_model *build_model(const curve_args *a, const rs_spring *s, rs_mesh **mesh, char *desc, size_t len,
-                             rs_diag *d)
-{
+                             rs_diag *d) {
     *mesh = NULL;
     if (!strcmp(a->model, "helix")) {
         int per_coil = a->elements ? a->elements : RS_MESH_PER_COIL_DEFAULT;
@@ -136,8 +133,7 @@ static rs_model *build_model(const curve_args *a, const rs_spring *s, rs_mesh **
 }
 
 /* Largest |FE - closed form| over the table, and the largest |force|. */
-static void compare_closed_form(const rs_spring *s, const rs_curve *c, double *max_diff, double *max_force)
-{
+static void compare_closed_form(const rs_spring *s, const rs_curve *c, double *max_diff, double *max_force) {
     *max_diff = *max_force = 0.0;
     for (int i = 0; i < c->n_length; i++)
         for (int j = 0; j < c->n_speed; j++)
@@ -152,8 +148,7 @@ static void compare_closed_form(const rs_spring *s, const rs_curve *c, double *m
             }
 }
 
-int rs_cmd_curve(int argc, char **argv, rs_diag *d)
-{
+int rs_cmd_curve(int argc, char **argv, rs_diag *d) {
     curve_args a;
     int status = parse_args(argc, argv, &a, d);
     if (status != RS_OK) return status;
@@ -162,8 +157,9 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d)
         char why[128] = "";
         if (rs_unit_parse(a.max_speed, RS_DIM_ANGULAR_SPEED, &top_request, why, sizeof why) != RS_OK ||
             !(top_request > 0.0))
-            return rs_cli_usage_error(d, CMD, "--max-speed expects a positive speed such as \"4000 rpm\" (got \"%s\"%s%s)",
-                                      a.max_speed, why[0] ? ": " : "", why);
+            return rs_cli_usage_error(
+                d, CMD, "--max-speed expects a positive speed such as \"4000 rpm\" (got \"%s\"%s%s)",
+                a.max_speed, why[0] ? ": " : "", why);
     }
     rs_trip_case tc;
     status = rs_trip_case_load(a.case_path, NULL, 0, &tc, d);
@@ -180,8 +176,8 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d)
     const rs_trip_params *p = &tc.params;
     int inner = idx == tc.inner_spring;
     if (!inner && idx != tc.outer_spring) {
-        rs_diag_error(d, tc.path, 0, "springs", "spring \"%s\" belongs to neither plunger: no travel to tabulate",
-                      s->name);
+        rs_diag_error(d, tc.path, 0, "springs",
+                      "spring \"%s\" belongs to neither plunger: no travel to tabulate", s->name);
         status = RS_ERR_INPUT;
         goto done;
     }
@@ -225,16 +221,18 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d)
     }
     int capped = top > TOP_FRACTION * omega_c_fe;
     if (capped) {
-        rs_diag_warning(d, tc.path, 0, "spindle",
-                        "the curve stops at %.6g rpm = %.2g x the FE critical speed %.6g rpm, below the %.6g rpm "
-                        "asked for (%s): no rows at or past the critical speed",
-                        TOP_FRACTION * omega_c_fe / RS_RPM, TOP_FRACTION, omega_c_fe / RS_RPM, top / RS_RPM, why);
+        rs_diag_warning(
+            d, tc.path, 0, "spindle",
+            "the curve stops at %.6g rpm = %.2g x the FE critical speed %.6g rpm, below the %.6g rpm "
+            "asked for (%s): no rows at or past the critical speed",
+            TOP_FRACTION * omega_c_fe / RS_RPM, TOP_FRACTION, omega_c_fe / RS_RPM, top / RS_RPM, why);
         top = TOP_FRACTION * omega_c_fe;
         why = "stopped at 0.9 x the FE critical speed";
     }
     c = rs_curve_alloc(a.n_length, a.n_speed, a.n_pos);
     if (!c) {
-        rs_diag_error(d, NULL, 0, NULL, "out of memory for a %d x %d x %d table", a.n_length, a.n_speed, a.n_pos);
+        rs_diag_error(d, NULL, 0, NULL, "out of memory for a %d x %d x %d table", a.n_length, a.n_speed,
+                      a.n_pos);
         status = RS_ERR_NOMEM;
         goto done;
     }
@@ -245,16 +243,17 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d)
     speed_grid(top, a.n_speed, c->speed);
     linspace(z_lo, z_hi, a.n_pos, c->z_in);
 
-    printf("rotspring curve: spring \"%s\" of %s (%s plunger)\n", s->name, tc.path, inner ? "inner" : "outer");
-    printf("  spring          k = %.6g N/m, m_s = %.6g kg, L_0 = %.6g mm, L = %.6g mm, solid %.6g mm\n", s->rate,
-           s->mass, s->free_length * 1e3, big_l * 1e3, solid * 1e3);
+    printf("rotspring curve: spring \"%s\" of %s (%s plunger)\n", s->name, tc.path,
+           inner ? "inner" : "outer");
+    printf("  spring          k = %.6g N/m, m_s = %.6g kg, L_0 = %.6g mm, L = %.6g mm, solid %.6g mm\n",
+           s->rate, s->mass, s->free_length * 1e3, big_l * 1e3, solid * 1e3);
     printf("  FE model        %s, %d dofs\n", desc, m->n_dof);
     printf("  critical speed  FE %.6g rad/s (%.6g rpm), closed form %.6g rad/s (%.6g rpm)\n", omega_c_fe,
            omega_c_fe / RS_RPM, rs_spring_critical_speed(s), rs_spring_critical_speed(s) / RS_RPM);
     printf("  lengths L'      %d from %.6g to %.6g mm (L - travel %.6g mm, margin 5 %%%s)\n", a.n_length,
            l_lo * 1e3, l_hi * 1e3, travel * 1e3, clamped ? "; clamped at the solid length" : "");
-    printf("  speeds omega    %d from 0 to %.6g rad/s (%.6g rpm), uniform in omega^2; top: %s\n", a.n_speed, top,
-           top / RS_RPM, why);
+    printf("  speeds omega    %d from 0 to %.6g rad/s (%.6g rpm), uniform in omega^2; top: %s\n", a.n_speed,
+           top, top / RS_RPM, why);
     printf("  positions z_in  %d from %.6g to %.6g mm (rest %.6g mm, travel %.6g mm, margin 5 %%)\n", a.n_pos,
            z_lo * 1e3, z_hi * 1e3, z_rest * 1e3, z_travel * 1e3);
     fflush(stdout);

@@ -97,7 +97,8 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
            *yd = calloc((size_t)n, sizeof *yd), *yo = calloc((size_t)n, sizeof *yo);
     char (*seq)[48] = calloc((size_t)n, sizeof *seq);
     if (!x || !yp || !yd || !yo || !seq) status = RS_ERR_NOMEM;
-    printf("Sweep of %s from %g to %g %s in %d steps (case %s)\n", a.key, a.from, a.to, a.unit, n, a.case_path);
+    printf("Sweep of %s from %g to %g%s%s in %d steps (case %s)\n", a.key, a.from, a.to, a.unit[0] ? " " : "",
+           a.unit, n, a.case_path);
     printf("  %14s %14s %14s %14s  %s\n", a.unit[0] ? a.unit : "value (SI)", "inner onset rpm", "paper rpm",
            "dynamic rpm", "sequence");
     for (int i = 0; i < n && status == RS_OK; i++) {
@@ -124,7 +125,9 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
             yd[i] = (a.method & RS_METHOD_DYNAMIC) && r.status == RS_OK ? r.omega_trip / RS_RPM : NAN;
             snprintf(seq[i], sizeof seq[i], "%s", rs_trip_sequence_name(st.sequence));
             int early = st.inner.status == RS_OK && st.inner.omega <= tc.params.omega_0;
-            printf("  %14.6g %14.4f %14.4f %14.4f  %s%s\n", x[i], yo[i], yp[i], yd[i], seq[i],
+            char c1[32], c2[32], c3[32];
+            printf("  %14.6g %s %s %s  %s%s\n", x[i], rs_cli_cell(c1, 32, yo[i]), rs_cli_cell(c2, 32, yp[i]),
+                   rs_cli_cell(c3, 32, yd[i]), seq[i],
                    early ? "  (onset below spindle.start: trips as soon as it starts)" : "");
         }
         rs_cli_laws_free(&laws);

@@ -62,7 +62,8 @@ static int beta_table(const rs_trip_case *base, int method, const char *plot, rs
         x[i] = base->accel[i];
         yp[i] = e.status == RS_OK ? e.omega_trip / RS_RPM : NAN;
         yd[i] = r.status == RS_OK ? r.omega_trip / RS_RPM : NAN;
-        printf("  %14.6g %14.4f %14.4f\n", x[i], yp[i], yd[i]);
+        char c1[32], c2[32];
+        printf("  %14.6g %s %s\n", x[i], rs_cli_cell(c1, 32, yp[i]), rs_cli_cell(c2, 32, yd[i]));
     }
     if (status == RS_OK && plot) {
         char path[4200];

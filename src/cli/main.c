@@ -1,5 +1,6 @@
 /* main.c: rotspring command line: dispatch, diagnostics, exit codes (the only place that exits) */
 /* SPDX-License-Identifier: MIT */
+#include <math.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -58,6 +59,15 @@ int rs_cli_parse_int(rs_diag *d, const char *command, const char *option, const 
                                   min, max, text ? text : "");
     *out = (int)v;
     return RS_OK;
+}
+
+const char *rs_cli_cell(char *buf, size_t len, double v)
+{
+    if (isfinite(v))
+        snprintf(buf, len, "%14.4f", v);
+    else
+        snprintf(buf, len, "%14s", "-");
+    return buf;
 }
 
 void rs_cli_progress(void *ctx, int done, int total)

@@ -15,16 +15,14 @@
 static const char *const column_name[N_COLUMNS] = {"length_m", "speed_rad_s", "z_in_m", "c_in_N", "c_out_N"};
 
 /* A name goes on one header line: printable, no leading or trailing blank. */
-static int printable_name(const char *s)
-{
+static int printable_name(const char *s) {
     if (!*s || isspace((unsigned char)s[0]) || isspace((unsigned char)s[strlen(s) - 1])) return 0;
     for (; *s; s++)
         if (iscntrl((unsigned char)*s)) return 0;
     return 1;
 }
 
-int rs_curve_write(const rs_curve *c, const char *path, rs_diag *d)
-{
+int rs_curve_write(const rs_curve *c, const char *path, rs_diag *d) {
     if (!printable_name(c->spring) || (c->model[0] && !printable_name(c->model))) {
         rs_diag_error(d, path, 0, "spring", "the spring name and model must be printable one-line text");
         return RS_ERR_IO;
@@ -38,9 +36,11 @@ int rs_curve_write(const rs_curve *c, const char *path, rs_diag *d)
     if (c->free_length > 0.0) fprintf(f, "# free_length_m: %.17g\n", c->free_length);
     if (c->installed_length > 0.0) fprintf(f, "# installed_length_m: %.17g\n", c->installed_length);
     if (c->omega_c > 0.0)
-        fprintf(f, "# critical_speed_rad_s: %.17g\n# (FE critical speed, %.6g rpm: the table stops below it)\n",
+        fprintf(f,
+                "# critical_speed_rad_s: %.17g\n# (FE critical speed, %.6g rpm: the table stops below it)\n",
                 c->omega_c, c->omega_c / RS_RPM);
-    fprintf(f, "# lengths: %d from %.17g to %.17g m\n", c->n_length, c->length[0], c->length[c->n_length - 1]);
+    fprintf(f, "# lengths: %d from %.17g to %.17g m\n", c->n_length, c->length[0],
+            c->length[c->n_length - 1]);
     fprintf(f, "# speeds: %d from %.17g to %.17g rad/s\n", c->n_speed, c->speed[0], c->speed[c->n_speed - 1]);
     fprintf(f, "# (%.6g to %.6g rpm)\n", c->speed[0] / RS_RPM, c->speed[c->n_speed - 1] / RS_RPM);
     fprintf(f, "# positions: %d from %.17g to %.17g m\n", c->n_pos, c->z_in[0], c->z_in[c->n_pos - 1]);
@@ -92,21 +92,20 @@ static const char *const axis_key[3] = {"lengths", "speeds", "positions"};
 static const char *const axis_unit[3] = {"m", "rad/s", "m"};
 
 /* Strip a trailing newline / carriage return and trailing blanks. */
-static void chomp(char *s)
-{
+static void chomp(char *s) {
     size_t n = strlen(s);
-    while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r' || s[n - 1] == ' ' || s[n - 1] == '\t')) s[--n] = '\0';
+    while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r' || s[n - 1] == ' ' || s[n - 1] == '\t'))
+        s[--n] = '\0';
 }
 
-static const char *skip_blank(const char *s)
-{
-    while (*s == ' ' || *s == '\t') s++;
+static const char *skip_blank(const char *s) {
+    while (*s == ' ' || *s == '\t')
+        s++;
     return s;
 }
 
 /* A whole-string finite number. */
-static int parse_number(const char *s, double *v)
-{
+static int parse_number(const char *s, double *v) {
     char *end;
     s = skip_blank(s);
     if (!*s) return 0;
@@ -116,8 +115,7 @@ static int parse_number(const char *s, double *v)
     return end != s && *end == '\0';
 }
 
-static void header_number(reader *r, int line, const char *key, const char *value, int *seen, double *out)
-{
+static void header_number(reader *r, int line, const char *key, const char *value, int *seen, double *out) {
     double v;
     if (*seen) {
         rs_diag_error(r->d, r->path, line, key, "given twice (first on line %d)", *seen);
@@ -131,8 +129,7 @@ static void header_number(reader *r, int line, const char *key, const char *valu
     *out = v;
 }
 
-static void header_axis(reader *r, int line, int a, const char *value)
-{
+static void header_axis(reader *r, int line, int a, const char *value) {
     grid_axis *g = &r->axis[a];
     if (g->line) {
         rs_diag_error(r->d, r->path, line, axis_key[a], "given twice (first on line %d)", g->line);
@@ -143,7 +140,8 @@ static void header_axis(reader *r, int line, int a, const char *value)
     int used = 0, n = 0;
     double lo = 0.0, hi = 0.0;
     int got = sscanf(value, "%d from %lf to %lf %15s %n", &n, &lo, &hi, unit, &used);
-    if (got != 4 || value[used] != '\0' || strcmp(unit, axis_unit[a]) != 0 || !isfinite(lo) || !isfinite(hi)) {
+    if (got != 4 || value[used] != '\0' || strcmp(unit, axis_unit[a]) != 0 || !isfinite(lo) ||
+        !isfinite(hi)) {
         rs_diag_error(r->d, r->path, line, axis_key[a], "expected \"N from MIN to MAX %s\" (got \"%s\")",
                       axis_unit[a], value);
         g->n = 0;
@@ -151,8 +149,8 @@ static void header_axis(reader *r, int line, int a, const char *value)
     }
     if (n < RS_CURVE_MIN_AXIS || n > 100000 || !(hi > lo)) {
         rs_diag_error(r->d, r->path, line, axis_key[a],
-                      "needs %d to 100000 points and MAX > MIN (got %d from %.17g to %.17g)", RS_CURVE_MIN_AXIS, n,
-                      lo, hi);
+                      "needs %d to 100000 points and MAX > MIN (got %d from %.17g to %.17g)",
+                      RS_CURVE_MIN_AXIS, n, lo, hi);
         g->n = 0;
         return;
     }
@@ -162,11 +160,11 @@ static void header_axis(reader *r, int line, int a, const char *value)
 }
 
 /* "# key: value" lines of the comment header; other comments are free text. */
-static void header_comment(reader *r, int line, const char *text)
-{
+static void header_comment(reader *r, int line, const char *text) {
     const char *s = skip_blank(text);
     const char *k = s;
-    while (islower((unsigned char)*s) || isdigit((unsigned char)*s) || *s == '_') s++;
+    while (islower((unsigned char)*s) || isdigit((unsigned char)*s) || *s == '_')
+        s++;
     if (s == k || *s != ':') return; /* free text */
     char key[32];
     size_t kl = (size_t)(s - k);
@@ -201,8 +199,7 @@ static void header_comment(reader *r, int line, const char *text)
 }
 
 /* One data row: exactly 5 comma-separated finite numbers. */
-static int data_row(reader *r, int line, char *text)
-{
+static int data_row(reader *r, int line, char *text) {
     char *field[N_COLUMNS + 1];
     int n = 0;
     for (char *p = text;;) {
@@ -251,22 +248,23 @@ static double cell(const reader *r, size_t q, int c) { return r->rows[q].v[c]; }
 /* The rows must be the complete tensor product the header announced, length
  * slowest and z_in fastest, each axis strictly increasing (lengths > 0,
  * speeds >= 0), its end points those of the header. */
-static int check_grid(reader *r, rs_curve **out)
-{
+static int check_grid(reader *r, rs_curve **out) {
     int nl = r->axis[0].n, ns = r->axis[1].n, np = r->axis[2].n;
     size_t want = (size_t)nl * (size_t)ns * (size_t)np, have = r->n_rows;
     size_t stride[3] = {(size_t)ns * (size_t)np, (size_t)np, 1}; /* rows between axis steps */
     size_t count[3] = {(size_t)nl, (size_t)ns, (size_t)np};
     int before = r->d->n_errors;
     if (have < want)
-        rs_diag_error(r->d, r->path, r->rows[have - 1].line, "grid",
-                      "%zu data rows, but the header's grid %d x %d x %d (lengths x speeds x positions) needs "
-                      "%zu: the table is truncated",
-                      have, nl, ns, np, want);
+        rs_diag_error(
+            r->d, r->path, r->rows[have - 1].line, "grid",
+            "%zu data rows, but the header's grid %d x %d x %d (lengths x speeds x positions) needs "
+            "%zu: the table is truncated",
+            have, nl, ns, np, want);
     else if (have > want)
-        rs_diag_error(r->d, r->path, r->rows[want].line, "grid",
-                      "more data rows than the header's grid %d x %d x %d (lengths x speeds x positions) = %zu",
-                      nl, ns, np, want);
+        rs_diag_error(
+            r->d, r->path, r->rows[want].line, "grid",
+            "more data rows than the header's grid %d x %d x %d (lengths x speeds x positions) = %zu", nl, ns,
+            np, want);
     /* the axes, from the rows where each value first appears */
     rs_curve *c = rs_curve_alloc(nl, ns, np);
     if (!c) return RS_ERR_NOMEM;
@@ -281,10 +279,11 @@ static int check_grid(reader *r, rs_curve **out)
             double v = cell(r, q, a);
             axis[a][t] = v;
             if (t == 0 && a == 0 && !(v > 0.0))
-                rs_diag_error(r->d, r->path, r->rows[q].line, column_name[a], "must be positive (got %.17g)", v);
-            if (t == 0 && a == 1 && !(v >= 0.0))
-                rs_diag_error(r->d, r->path, r->rows[q].line, column_name[a], "must not be negative (got %.17g)",
+                rs_diag_error(r->d, r->path, r->rows[q].line, column_name[a], "must be positive (got %.17g)",
                               v);
+            if (t == 0 && a == 1 && !(v >= 0.0))
+                rs_diag_error(r->d, r->path, r->rows[q].line, column_name[a],
+                              "must not be negative (got %.17g)", v);
             if (t > 0 && !(v > axis[a][t - 1]))
                 rs_diag_error(r->d, r->path, r->rows[q].line, "grid",
                               "%s %.17g after %.17g: the %s must increase strictly (rows: length slowest, "
@@ -303,13 +302,15 @@ static int check_grid(reader *r, rs_curve **out)
     for (size_t q = 0; q < have && q < want && !rs_diag_full(r->d); q++) {
         size_t idx[3] = {q / stride[0], (q / stride[1]) % count[1], q % count[2]};
         int ok = 1;
-        for (int a = 0; a < 3; a++) ok &= cell(r, q, a) == axis[a][idx[a]] || isnan(axis[a][idx[a]]);
+        for (int a = 0; a < 3; a++)
+            ok &= cell(r, q, a) == axis[a][idx[a]] || isnan(axis[a][idx[a]]);
         if (!ok)
-            rs_diag_error(r->d, r->path, r->rows[q].line, "grid",
-                          "row at (%.17g, %.17g, %.17g), but the %d x %d x %d grid (length slowest, z_in fastest) "
-                          "needs (%.17g, %.17g, %.17g) here",
-                          cell(r, q, 0), cell(r, q, 1), cell(r, q, 2), nl, ns, np, axis[0][idx[0]],
-                          axis[1][idx[1]], axis[2][idx[2]]);
+            rs_diag_error(
+                r->d, r->path, r->rows[q].line, "grid",
+                "row at (%.17g, %.17g, %.17g), but the %d x %d x %d grid (length slowest, z_in fastest) "
+                "needs (%.17g, %.17g, %.17g) here",
+                cell(r, q, 0), cell(r, q, 1), cell(r, q, 2), nl, ns, np, axis[0][idx[0]], axis[1][idx[1]],
+                axis[2][idx[2]]);
     }
     if (r->d->n_errors > before) {
         rs_curve_free(c);
@@ -323,8 +324,7 @@ static int check_grid(reader *r, rs_curve **out)
     return RS_OK;
 }
 
-int rs_curve_read(const char *path, rs_curve **out, rs_diag *d)
-{
+int rs_curve_read(const char *path, rs_curve **out, rs_diag *d) {
     *out = NULL;
     FILE *f = fopen(path, "r");
     if (!f) {
@@ -355,8 +355,8 @@ int rs_curve_read(const char *path, rs_curve **out, rs_diag *d)
                 header_line = line;
             } else {
                 header_bad = line;
-                rs_diag_error(d, path, line, "header", "expected the column header row \"%s\" (got \"%.60s\")",
-                              RS_CURVE_COLUMNS, s);
+                rs_diag_error(d, path, line, "header",
+                              "expected the column header row \"%s\" (got \"%.60s\")", RS_CURVE_COLUMNS, s);
                 /* a data row where the header belongs: read on, to report more */
                 if (strchr("+-.0123456789", *s)) status = data_row(&r, line, buf);
             }
@@ -383,13 +383,15 @@ int rs_curve_read(const char *path, rs_curve **out, rs_diag *d)
     if (!r.spring_line) rs_diag_error(d, path, at, "header", "missing the \"# spring: NAME\" line");
     for (int a = 0; a < 3; a++)
         if (!r.axis[a].line)
-            rs_diag_error(d, path, at, "header", "missing the \"# %s: N from MIN to MAX %s\" line", axis_key[a],
-                          axis_unit[a]);
+            rs_diag_error(d, path, at, "header", "missing the \"# %s: N from MIN to MAX %s\" line",
+                          axis_key[a], axis_unit[a]);
     if ((header_line || header_bad) && r.n_rows == 0 && d->n_errors == before)
         rs_diag_error(d, path, line, "grid", "no data rows");
     rs_curve *c = NULL;
-    if (d->n_errors == before) status = check_grid(&r, &c);
-    else status = RS_ERR_INPUT;
+    if (d->n_errors == before)
+        status = check_grid(&r, &c);
+    else
+        status = RS_ERR_INPUT;
     free(r.rows);
     if (status != RS_OK) return status;
     snprintf(c->spring, sizeof c->spring, "%s", r.spring);

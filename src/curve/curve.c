@@ -6,10 +6,8 @@
 
 #include "rs_curve.h"
 
-rs_curve *rs_curve_alloc(int n_length, int n_speed, int n_pos)
-{
-    if (n_length < RS_CURVE_MIN_AXIS || n_speed < RS_CURVE_MIN_AXIS || n_pos < RS_CURVE_MIN_AXIS)
-        return NULL;
+rs_curve *rs_curve_alloc(int n_length, int n_speed, int n_pos) {
+    if (n_length < RS_CURVE_MIN_AXIS || n_speed < RS_CURVE_MIN_AXIS || n_pos < RS_CURVE_MIN_AXIS) return NULL;
     rs_curve *c = calloc(1, sizeof *c);
     if (!c) return NULL;
     c->n_length = n_length;
@@ -28,8 +26,7 @@ rs_curve *rs_curve_alloc(int n_length, int n_speed, int n_pos)
     return c;
 }
 
-void rs_curve_free(rs_curve *c)
-{
+void rs_curve_free(rs_curve *c) {
     if (!c) return;
     free(c->length);
     free(c->speed);
@@ -42,8 +39,7 @@ void rs_curve_free(rs_curve *c)
 /* One axis: at least RS_CURVE_MIN_AXIS finite, strictly increasing values
  * above (or, with strict = 0, at) lower. */
 static int check_axis(const rs_curve *c, const char *setting, const double *x, int n, double lower,
-                      int strict, const char *unit, rs_diag *d)
-{
+                      int strict, const char *unit, rs_diag *d) {
     const char *file = c->source[0] ? c->source : "curve";
     if (n < RS_CURVE_MIN_AXIS) {
         rs_diag_error(d, file, 0, setting, "needs at least %d values (got %d)", RS_CURVE_MIN_AXIS, n);
@@ -55,42 +51,41 @@ static int check_axis(const rs_curve *c, const char *setting, const double *x, i
             return RS_ERR_INPUT;
         }
         if (i == 0 && (strict ? !(x[0] > lower) : !(x[0] >= lower))) {
-            rs_diag_error(d, file, 0, setting, "must be %s %g %s (got %.17g)",
-                          strict ? "above" : "at least", lower, unit, x[0]);
+            rs_diag_error(d, file, 0, setting, "must be %s %g %s (got %.17g)", strict ? "above" : "at least",
+                          lower, unit, x[0]);
             return RS_ERR_INPUT;
         }
         if (i > 0 && !(x[i] > x[i - 1])) {
-            rs_diag_error(d, file, 0, setting, "must increase strictly (value %d: %.17g after %.17g %s)", i + 1,
-                          x[i], x[i - 1], unit);
+            rs_diag_error(d, file, 0, setting, "must increase strictly (value %d: %.17g after %.17g %s)",
+                          i + 1, x[i], x[i - 1], unit);
             return RS_ERR_INPUT;
         }
     }
     return RS_OK;
 }
 
-int rs_curve_check(const rs_curve *c, int values, rs_diag *d)
-{
+int rs_curve_check(const rs_curve *c, int values, rs_diag *d) {
     int st = check_axis(c, "lengths", c->length, c->n_length, 0.0, 1, "m", d);
     if (st == RS_OK) st = check_axis(c, "speeds", c->speed, c->n_speed, 0.0, 0, "rad/s", d);
     if (st == RS_OK) st = check_axis(c, "positions", c->z_in, c->n_pos, -INFINITY, 1, "m", d);
     if (st == RS_OK && c->omega_c > 0.0 && !(c->speed[c->n_speed - 1] < c->omega_c)) {
         rs_diag_error(d, c->source[0] ? c->source : "curve", 0, "speeds",
-                      "the table reaches %.9g rad/s, at or past its critical speed %.9g rad/s", c->speed[c->n_speed - 1],
-                      c->omega_c);
+                      "the table reaches %.9g rad/s, at or past its critical speed %.9g rad/s",
+                      c->speed[c->n_speed - 1], c->omega_c);
         st = RS_ERR_INPUT;
     }
     if (st != RS_OK || !values) return st;
     size_t n = (size_t)c->n_length * (size_t)c->n_speed * (size_t)c->n_pos;
     for (size_t p = 0; p < n; p++)
         if (!isfinite(c->c_in[p]) || !isfinite(c->c_out[p])) {
-            rs_diag_error(d, c->source[0] ? c->source : "curve", 0, "forces", "point %zu is not finite", p + 1);
+            rs_diag_error(d, c->source[0] ? c->source : "curve", 0, "forces", "point %zu is not finite",
+                          p + 1);
             return RS_ERR_INPUT;
         }
     return RS_OK;
 }
 
-int rs_curve_critical_speed(const rs_model *m, double guess, double *omega_c, rs_diag *d)
-{
+int rs_curve_critical_speed(const rs_model *m, double guess, double *omega_c, rs_diag *d) {
     rs_solver *s = rs_solver_alloc(m->K, m->G, m->fixed, m->n_fixed, d);
     if (!s) return RS_ERR_NOMEM;
     int st = rs_solver_analyze(s);
@@ -141,15 +136,13 @@ typedef struct progress_adapter {
     int total;
 } progress_adapter;
 
-static void adapt_progress(void *vctx, int done, int total)
-{
+static void adapt_progress(void *vctx, int done, int total) {
     progress_adapter *a = vctx;
     (void)total;
     a->fn(a->ctx, a->offset + done, a->total);
 }
 
-int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *ctx, rs_diag *d)
-{
+int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *ctx, rs_diag *d) {
     int st = rs_curve_check(c, 0, d);
     if (st != RS_OK) return st;
     double l_saved = m->free_length - m->installed_length;

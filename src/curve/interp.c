@@ -26,8 +26,7 @@ static double node(const double *x, int j, int squared) { return squared ? x[j] 
 
 /* Add a * (slope at node p) to the window's weights.  The stencil of p lies
  * inside the window (see weights). */
-static void add_slope(const double *x, int n, int sq, int p, double a, axis_weights *aw)
-{
+static void add_slope(const double *x, int n, int sq, int p, double a, axis_weights *aw) {
     if (n == 2) {
         double h = node(x, 1, sq) - node(x, 0, sq);
         aw->w[0 - aw->first] -= a / h;
@@ -48,8 +47,7 @@ static void add_slope(const double *x, int n, int sq, int p, double a, axis_weig
  * t must lie in [node 0, node n-1].  The window is nodes i-1 .. i+2 of the
  * cell i, shifted inside the axis: it holds both cell ends and the stencils
  * of their slopes. */
-static void weights(const double *x, int n, int sq, double t, axis_weights *aw)
-{
+static void weights(const double *x, int n, int sq, double t, axis_weights *aw) {
     int lo = 0, hi = n - 1; /* the cell i with node i <= t <= node i+1 */
     while (hi - lo > 1) {
         int mid = (lo + hi) / 2;
@@ -63,7 +61,8 @@ static void weights(const double *x, int n, int sq, double t, axis_weights *aw)
     aw->first = i - 1;
     if (aw->first > n - aw->n) aw->first = n - aw->n;
     if (aw->first < 0) aw->first = 0;
-    for (int r = 0; r < 4; r++) aw->w[r] = 0.0;
+    for (int r = 0; r < 4; r++)
+        aw->w[r] = 0.0;
     double xi = node(x, i, sq), h = node(x, i + 1, sq) - xi, u = (t - xi) / h;
     double u2 = u * u, u3 = u2 * u;
     aw->w[i - aw->first] += 2.0 * u3 - 3.0 * u2 + 1.0;
@@ -74,9 +73,7 @@ static void weights(const double *x, int n, int sq, double t, axis_weights *aw)
 
 static int inside(const double *x, int n, double t) { return t >= x[0] && t <= x[n - 1]; }
 
-int rs_curve_eval(const rs_curve *c, double length, double omega, double z_in, double *c_in,
-                  double *c_out)
-{
+int rs_curve_eval(const rs_curve *c, double length, double omega, double z_in, double *c_in, double *c_out) {
     /* NaN fails every comparison, hence is refused like any point outside */
     if (!inside(c->length, c->n_length, length) || !inside(c->speed, c->n_speed, omega) ||
         !inside(c->z_in, c->n_pos, z_in))
@@ -114,22 +111,19 @@ int rs_curve_eval(const rs_curve *c, double length, double omega, double z_in, d
     return fin < 0.0 || fout < 0.0 ? RS_LIFTOFF : RS_OK;
 }
 
-int rs_curve_forces(const void *ctx, double z_in, double z_out, double omega, double *c_in,
-                    double *c_out)
-{
+int rs_curve_forces(const void *ctx, double z_in, double z_out, double omega, double *c_in, double *c_out) {
     return rs_curve_eval(ctx, z_out - z_in, omega, z_in, c_in, c_out);
 }
 
-rs_spring_law rs_curve_law(const rs_curve *c)
-{
+rs_spring_law rs_curve_law(const rs_curve *c) {
     rs_spring_law law = {rs_curve_forces, c, c->speed[c->n_speed - 1]};
     return law;
 }
 
-const char *rs_curve_describe(const rs_curve *c, char *buf, size_t len)
-{
+const char *rs_curve_describe(const rs_curve *c, char *buf, size_t len) {
     double w0 = c->speed[0], w1 = c->speed[c->n_speed - 1];
-    snprintf(buf, len, "L' %.6g .. %.6g mm, omega %.6g .. %.6g rad/s (%.6g .. %.6g rpm), z_in %.6g .. %.6g mm",
+    snprintf(buf, len,
+             "L' %.6g .. %.6g mm, omega %.6g .. %.6g rad/s (%.6g .. %.6g rpm), z_in %.6g .. %.6g mm",
              c->length[0] * 1e3, c->length[c->n_length - 1] * 1e3, w0, w1, w0 / RS_RPM, w1 / RS_RPM,
              c->z_in[0] * 1e3, c->z_in[c->n_pos - 1] * 1e3);
     return buf;
@@ -137,8 +131,7 @@ const char *rs_curve_describe(const rs_curve *c, char *buf, size_t len)
 
 /* "NAME = V UNIT is below/above the table's LIMIT UNIT" for one axis, or 0. */
 static int explain_axis(const char *name, double v, double lo, double hi, double scale, const char *unit,
-                        char *buf, size_t len)
-{
+                        char *buf, size_t len) {
     if (v >= lo && v <= hi) return 0;
     if (isnan(v))
         snprintf(buf, len, "%s is not a number", name);
@@ -148,8 +141,7 @@ static int explain_axis(const char *name, double v, double lo, double hi, double
     return 1;
 }
 
-int rs_curve_explain(const rs_curve *c, double z_in, double z_out, double omega, char *buf, size_t len)
-{
+int rs_curve_explain(const rs_curve *c, double z_in, double z_out, double omega, char *buf, size_t len) {
     if (len) buf[0] = '\0';
     double length = z_out - z_in;
     if (explain_axis("L' = z_out - z_in", length, c->length[0], c->length[c->n_length - 1], 1e3, "mm", buf,

@@ -1,4 +1,5 @@
-/* rs_curve.h: FE-corrected spring curves: tables of seat forces over (length, speed, position) and their law */
+/* rs_curve.h: FE-corrected spring curves: tables of seat forces over (length, speed, position) and their law
+ */
 /* SPDX-License-Identifier: MIT */
 #ifndef RS_CURVE_H
 #define RS_CURVE_H
@@ -16,17 +17,17 @@
  * All SI.  Every axis has at least 2 strictly increasing values; speeds are
  * >= 0.  Point (i, j, k) is stored at rs_curve_index(c, i, j, k). */
 typedef struct rs_curve {
-    char spring[64];   /* name of the spring the table belongs to */
-    char model[128];   /* FE model that produced it, e.g. "bar, 64 elements, consistent mass" */
-    char source[4096]; /* file it was read from ("" when generated) */
-    int n_length;      /* installed lengths */
-    int n_speed;       /* speeds */
-    int n_pos;         /* inward-end positions */
-    double *length;    /* n_length installed lengths L', increasing [m] */
-    double *speed;     /* n_speed spin speeds, increasing, >= 0 [rad/s] */
-    double *z_in;      /* n_pos inward-end positions, increasing [m] */
-    double *c_in;      /* n_length * n_speed * n_pos forces on the inward seat [N] */
-    double *c_out;     /* same layout: forces on the outward seat [N] */
+    char spring[64];         /* name of the spring the table belongs to */
+    char model[128];         /* FE model that produced it, e.g. "bar, 64 elements, consistent mass" */
+    char source[4096];       /* file it was read from ("" when generated) */
+    int n_length;            /* installed lengths */
+    int n_speed;             /* speeds */
+    int n_pos;               /* inward-end positions */
+    double *length;          /* n_length installed lengths L', increasing [m] */
+    double *speed;           /* n_speed spin speeds, increasing, >= 0 [rad/s] */
+    double *z_in;            /* n_pos inward-end positions, increasing [m] */
+    double *c_in;            /* n_length * n_speed * n_pos forces on the inward seat [N] */
+    double *c_out;           /* same layout: forces on the outward seat [N] */
     double free_length;      /* L_0 of the spring [m]; 0 when unknown */
     double installed_length; /* L of the spring as installed [m]; 0 when unknown */
     double omega_c;          /* FE critical speed [rad/s]; 0 when unknown */
@@ -44,8 +45,7 @@ rs_curve *rs_curve_alloc(int n_length, int n_speed, int n_pos);
 void rs_curve_free(rs_curve *c); /* accepts NULL */
 
 /* Storage index of point (length i, speed j, position k): z_in fastest. */
-static inline size_t rs_curve_index(const rs_curve *c, int i, int j, int k)
-{
+static inline size_t rs_curve_index(const rs_curve *c, int i, int j, int k) {
     return ((size_t)i * (size_t)c->n_speed + (size_t)j) * (size_t)c->n_pos + (size_t)k;
 }
 
@@ -73,8 +73,9 @@ int rs_curve_critical_speed(const rs_model *m, double guess, double *omega_c, rs
  * call; its precompression is restored on return.  c->free_length and
  * c->installed_length are taken from m when 0.  progress (may be NULL) gets
  * (ctx, done, total) over all n_length * n_speed speeds.  RS_OK;
- * RS_CRITICAL when a speed is at or past the FE critical speed (no row is
- * kept: stop the speed range below it); RS_ERR_INPUT for bad axes;
+ * RS_CRITICAL when a speed is at or past the FE critical speed (the table is
+ * then incomplete and must not be written: stop the speed range below it);
+ * RS_ERR_INPUT for bad axes (also: speeds reaching c->omega_c when set);
  * RS_ERR_NUMERIC for a non-finite force; failures of the sweep. */
 int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *ctx, rs_diag *d);
 
@@ -110,12 +111,10 @@ int rs_curve_read(const char *path, rs_curve **out, rs_diag *d);
  * [min, max] on any axis (or NaN) returns RS_ERR_PHYSICS with the forces
  * untouched.  Otherwise RS_OK, or RS_LIFTOFF with the forces written when
  * either is negative.  Pure; no allocation. */
-int rs_curve_eval(const rs_curve *c, double length, double omega, double z_in, double *c_in,
-                  double *c_out);
+int rs_curve_eval(const rs_curve *c, double length, double omega, double z_in, double *c_in, double *c_out);
 
 /* rs_spring_law_fn for a table: ctx is a const rs_curve *; L' = z_out - z_in. */
-int rs_curve_forces(const void *ctx, double z_in, double z_out, double omega, double *c_in,
-                    double *c_out);
+int rs_curve_forces(const void *ctx, double z_in, double z_out, double omega, double *c_in, double *c_out);
 
 /* The law of a table; borrows c, which must outlive the law.  Its omega_c is
  * the table's top speed (the highest speed the law answers; the trip solver
@@ -129,7 +128,6 @@ const char *rs_curve_describe(const rs_curve *c, char *buf, size_t len);
 /* Why a law query is refused: RS_OK (buf "") when (z_in, z_out, omega) lies in
  * the table; RS_ERR_PHYSICS with e.g. "omega = 700 rad/s is above the table's
  * 620 rad/s" in buf otherwise.  Returns the status. */
-int rs_curve_explain(const rs_curve *c, double z_in, double z_out, double omega, char *buf,
-                     size_t len);
+int rs_curve_explain(const rs_curve *c, double z_in, double z_out, double omega, char *buf, size_t len);
 
 #endif /* RS_CURVE_H */

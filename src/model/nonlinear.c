@@ -256,7 +256,7 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
             k[12 * (6 + i) + j] -= d3;
         }
     /* - E Q G^T E^T + E G a r^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)] */
-    double av[3] = {0.0, eta / l * (ma[0] + ma[3]) - (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
+    double av[3] = {0.0, eta / l * (ma[0] + ma[3]) + (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
     double qg[12][12], ga[12];
     for (int b = 0; b < 4; b++) {
         double sq[9];

@@ -60,34 +60,32 @@ int rs_trip_check(const rs_trip_params *p, rs_diag *d)
         rs_diag_error(d, NULL, 0, "trip", "a parameter is not a finite number");
         return RS_ERR_INPUT;
     }
-    NEED(p->m_h2 > 0.0, "trip.inner.mass", "must be positive (got %.6g kg)", p->m_h2);
-    NEED(p->x_max > 0.0, "trip.inner.travel", "must be positive (got %.6g mm)", p->x_max * 1e3);
-    NEED(p->mu_2 >= 0.0, "trip.inner.friction", "must not be negative (got %.6g)", p->mu_2);
-    NEED(p->z2_out > p->z2_in, "trip.inner.spring_outward_z",
+    NEED(p->m_h2 > 0.0, "inner_plunger.mass", "must be positive (got %.6g kg)", p->m_h2);
+    NEED(p->x_max > 0.0, "inner_plunger.travel", "must be positive (got %.6g mm)", p->x_max * 1e3);
+    NEED(p->mu_2 >= 0.0, "inner_plunger.friction", "must not be negative (got %.6g)", p->mu_2);
+    NEED(p->z2_out > p->z2_in, "inner_plunger.spring_inner_end",
          "must lie above the inward end (got %.6g mm <= %.6g mm)", p->z2_out * 1e3, p->z2_in * 1e3);
-    NEED(p->m_h1 > 0.0, "trip.outer.mass", "must be positive (got %.6g kg)", p->m_h1);
-    NEED(p->stroke > 0.0, "trip.outer.stroke", "must be positive (got %.6g mm)", p->stroke * 1e3);
-    NEED(p->mu_1 >= 0.0, "trip.outer.friction", "must not be negative (got %.6g)", p->mu_1);
-    NEED(p->z1_out > p->z1_in, "trip.outer.spring_outward_z",
+    NEED(p->m_h1 > 0.0, "outer_plunger.mass", "must be positive (got %.6g kg)", p->m_h1);
+    NEED(p->stroke > 0.0, "outer_plunger.stroke", "must be positive (got %.6g mm)", p->stroke * 1e3);
+    NEED(p->mu_1 >= 0.0, "outer_plunger.friction", "must not be negative (got %.6g)", p->mu_1);
+    NEED(p->z1_out > p->z1_in, "outer_plunger.spring_inner_end",
          "must lie above the inward end (got %.6g mm <= %.6g mm)", p->z1_out * 1e3, p->z1_in * 1e3);
-    NEED(p->omega_0 >= 0.0, "trip.spindle.start_speed", "must not be negative (got %.6g rpm)",
+    NEED(p->omega_0 >= 0.0, "spindle.start", "must not be negative (got %.6g rpm)",
          p->omega_0 / RS_RPM);
-    NEED(p->beta >= 0.0, "trip.spindle.acceleration",
+    NEED(p->beta >= 0.0, "spindle.acceleration",
          "must not be negative (got %.6g rad/s^2): the trip model runs up, not down", p->beta);
-    NEED(p->omega_end == 0.0 || p->omega_end > p->omega_0, "trip.run.end_speed",
+    NEED(p->omega_end == 0.0 || p->omega_end > p->omega_0, "spindle.end_speed",
          "must exceed the start speed (got %.6g rpm)", p->omega_end / RS_RPM);
-    NEED(p->t_end >= 0.0, "trip.run.end_time", "must not be negative (got %.6g s)", p->t_end);
-    NEED(p->beta > 0.0 || p->t_end > 0.0, "trip.run.end_time",
-         "is required when the spindle does not accelerate (beta = 0)");
-    NEED(p->dt_out >= 0.0, "trip.run.output_step", "must not be negative (got %.6g s)", p->dt_out);
-    NEED(p->rtol == 0.0 || (p->rtol >= 1e-14 && p->rtol <= 1e-3), "trip.run.rtol",
+    NEED(p->t_end >= 0.0, "simulation.end_time", "must not be negative (got %.6g s)", p->t_end);
+    NEED(p->dt_out >= 0.0, "simulation.output_step", "must not be negative (got %.6g s)", p->dt_out);
+    NEED(p->rtol == 0.0 || (p->rtol >= 1e-14 && p->rtol <= 1e-3), "simulation.rtol",
          "must lie in [1e-14, 1e-3] (got %.3g)", p->rtol);
-    NEED(p->max_steps >= 0 && p->max_events >= 0 && p->max_wall >= 0.0, "trip.run",
+    NEED(p->max_steps >= 0 && p->max_events >= 0 && p->max_wall >= 0.0, "simulation",
          "guards must not be negative");
-    NEED(p->creep_fraction >= 0.0 && p->creep_fraction < 1.0, "trip.run.creep_fraction",
+    NEED(p->creep_fraction >= 0.0 && p->creep_fraction < 1.0, "simulation.creep_fraction",
          "must lie in [0, 1) (got %.6g)", p->creep_fraction);
-    check_spring(&p->spring_2, p->z2_in, p->z2_out, p->x_max, "trip.inner.spring", "inner spring", d);
-    check_spring(&p->spring_1, p->z1_in, p->z1_out, p->stroke, "trip.outer.spring", "outer spring", d);
+    check_spring(&p->spring_2, p->z2_in, p->z2_out, p->x_max, "inner_plunger.spring", "inner spring", d);
+    check_spring(&p->spring_1, p->z1_in, p->z1_out, p->stroke, "outer_plunger.spring", "outer spring", d);
     return d->n_errors > before ? RS_ERR_INPUT : RS_OK;
 }
 

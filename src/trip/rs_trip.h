@@ -83,7 +83,7 @@ typedef struct rs_trip_params {
     double omega_end;       /* stop without trip at this speed [rad/s]; default 2 x the
                                highest of the inner, pair-seated and pair-top onsets */
     double t_end;           /* time horizon [s]; default (omega_end - omega_0)/beta, the
-                               earlier of the two when both apply; required when beta = 0 */
+                               earlier of the two when both apply; RS_TRIP_HOLD_TIME when beta = 0 */
     double dt_out;          /* trajectory output step [s]; default horizon / 1000 */
     int record_steps;       /* 1: also record every internal step while a plunger moves
                                (default 1; -1 turns it off) */
@@ -111,6 +111,8 @@ int rs_trip_check(const rs_trip_params *p, rs_diag *d);
  * step is below RS_TRIP_FP_TOL, is reported beside it for comparison. */
 #define RS_TRIP_FP_TOL 0.01 /* [rad/s], the paper's "accuracy 0.01" */
 #define RS_TRIP_ROOT_RTOL 1e-10
+/* With beta = 0 and no t_end the spindle is held at omega_0 this long [s]. */
+#define RS_TRIP_HOLD_TIME 10.0
 
 typedef struct rs_trip_onset {
     int status;        /* RS_OK; RS_CRITICAL: no root below the critical speed;

@@ -465,7 +465,7 @@ rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
         for (int i = 0; i < 3; i++)
             if (on[i]->status == RS_OK) hi = fmax(hi, on[i]->omega);
         if (!(hi > 0.0)) {
-            rs_diag_error(d, NULL, 0, "trip.run.end_speed",
+            rs_diag_error(d, NULL, 0, "spindle.end_speed",
                           "is required: no static onset was found to derive it from");
             goto fail;
         }
@@ -474,6 +474,8 @@ rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
     if (q->beta > 0.0) {
         double t_ramp = (q->omega_end - q->omega_0) / q->beta;
         q->t_end = q->t_end > 0.0 ? fmin(q->t_end, t_ramp) : t_ramp;
+    } else if (q->t_end == 0.0) {
+        q->t_end = RS_TRIP_HOLD_TIME; /* constant speed: how long to wait for a trip */
     }
     if (q->dt_out == 0.0) q->dt_out = q->t_end / 1000.0;
     if (q->record_steps == 0) q->record_steps = 1;
@@ -606,7 +608,7 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
     result_reset(r);
     double wc = trip_critical_speed(p);
     if (wc > 0.0 && p->omega_0 >= wc) {
-        rs_diag_error(T->d, NULL, 0, "trip.spindle.start_speed",
+        rs_diag_error(T->d, NULL, 0, "spindle.start",
                       "%.6g rpm is at or past a spring's critical speed %.6g rpm",
                       RPM(p->omega_0), RPM(wc));
         return r->status = RS_CRITICAL;
