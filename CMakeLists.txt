@@ -88,7 +88,7 @@ rs_module(model   DEPS rs_solve rs_elem rs_geom rs_formula rs_util)
 rs_module(trip    DEPS rs_formula rs_util)
 rs_link(trip SUNDIALS::cvode SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
-rs_module(case    DEPS rs_trip rs_model rs_formula rs_util PkgConfig::LIBCONFIG)
+rs_module(case    DEPS rs_trip rs_model rs_geom rs_formula rs_util PkgConfig::LIBCONFIG)
 rs_module(curve DEPS rs_model rs_trip rs_formula rs_util)
 rs_module(output  DEPS rs_case rs_model rs_util)
 target_compile_definitions(rs_output PUBLIC RS_GNUPLOT="${GNUPLOT_EXECUTABLE}")

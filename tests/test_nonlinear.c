@@ -163,10 +163,11 @@ START_TEST(test_tangent_fd) {
     double e_small = tangent_error(small1, small2, 1.001);
     double e_large = tangent_error(large1, large2, 0.98);
     printf("tangent vs central differences: small local rotations %.3g, large (0.4 rad) %.3g\n", e_small, e_large);
-    /* central differences: truncation h^2 f''' and round-off eps |f| / h,
-     * about 1e-7 of the column for these steps */
-    ck_assert_double_le(e_small, 1e-6);
-    ck_assert_double_le(e_large, 1e-6);
+    /* central differences: truncation h^2 f''' and round-off eps |f| / h
+     * give about 1e-10 of the column for these steps; a missing term of the
+     * tangent shows as 1e-5 or more */
+    ck_assert_double_le(e_small, 1e-8);
+    ck_assert_double_le(e_large, 1e-8);
 }
 END_TEST
 
@@ -243,8 +244,7 @@ typedef struct {
 
 static void log_iter(void *ctx, int stage, double load, int iter, double rf, double rm) {
     iter_log *lg = ctx;
-    (void)stage;
-    (void)load;
+    if (getenv("RS_NL_TRACE")) printf("    stage %d load %.6g iter %d: %.3e %.3e\n", stage, load, iter, rf, rm);
     if (iter == 0) lg->n = 0;
     if (lg->n < 64) lg->res[lg->n++] = fmax(rf, rm);
 }
@@ -262,6 +262,9 @@ static void solve_cantilever(int n_elem, double k2, double *x, double *y, double
     rs_nl_options opt;
     rs_nl_options_default(&opt);
     opt.load_steps = 8;
+    iter_log lg = {0};
+    opt.monitor = log_iter;
+    opt.ctx = &lg;
     rs_model_point pt;
     int st = rs_model_solve_nonlinear(m, &s, &opt, 0.0, 0.0, f, u, &pt, d);
     if (st != RS_OK || pt.status != RS_OK) print_diag(d);
@@ -392,11 +395,13 @@ START_TEST(test_quadratic) {
     for (int i = 0; i < lg.n; i++) printf(" %.2e", lg.res[i]);
     printf("\n");
     ck_assert_int_ge(lg.n, 3);
-    /* quadratic: each residual above the round-off floor is at most
-     * C r_prev^2, with C (tangent Lipschitz constant) well below 1e3 */
+    /* quadratic: each residual above the round-off floor (about 1e-11 of
+     * the load here) is at most C r_prev^2 once r_prev < 1e-2, with C well
+     * below 1e3; a linearly converging iteration (an inconsistent tangent)
+     * would give r_next / r_prev about constant instead */
     int checked = 0;
     for (int i = 1; i < lg.n; i++) {
-        if (lg.res[i] < 1e-13 || lg.res[i - 1] > 1e-2) continue;
+        if (lg.res[i] < 1e-10 || lg.res[i - 1] > 1e-2) continue;
         ck_assert_msg(lg.res[i] <= 1e3 * lg.res[i - 1] * lg.res[i - 1], "iteration %d: %.3g after %.3g", i,
                       lg.res[i], lg.res[i - 1]);
         checked++;

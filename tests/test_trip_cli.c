@@ -195,6 +195,45 @@ START_TEST(adjust_round_trip)
 }
 END_TEST
 
+START_TEST(fe_curves_feed_the_trip_solver)
+{
+    /* bar-model curves (64 elements, within ~1e-4 of the closed form) must give the
+     * closed-form onsets and trip speed back; the shipped helix curves must run too */
+    const char *dir = rs_test_tmpdir();
+    char ci[512], co[512], cfg[512], s_cf[512], s_fe[512];
+    snprintf(ci, sizeof ci, "%s/inner.csv", dir);
+    snprintf(co, sizeof co, "%s/outer.csv", dir);
+    snprintf(cfg, sizeof cfg, "%s/trip_bar.cfg", dir);
+    snprintf(s_cf, sizeof s_cf, "%s/cf.csv", dir);
+    snprintf(s_fe, sizeof s_fe, "%s/fe.csv", dir);
+    const char *g1[] = {"curve", trip_case(), "--spring", "inner", "--model", "bar", "-o", ci, NULL};
+    const char *g2[] = {"curve", trip_case(), "--spring", "outer", "--model", "bar", "-o", co, NULL};
+    ck_assert_int_eq(rs_test_run_cli(g1, NULL, NULL), 0);
+    ck_assert_int_eq(rs_test_run_cli(g2, NULL, NULL), 0);
+    FILE *in = fopen(trip_case(), "r"), *out = fopen(cfg, "w");
+    char line[1024];
+    while (fgets(line, sizeof line, in)) {
+        if (strncmp(line, "spring_model", 12) == 0)
+            fprintf(out, "spring_model = \"curves:%s,%s\";\n", ci, co);
+        else
+            fputs(line, out);
+    }
+    fclose(in);
+    fclose(out);
+    const char *t1[] = {"trip", trip_case(), "--summary", s_cf, NULL};
+    const char *t2[] = {"trip", cfg, "--summary", s_fe, NULL};
+    ck_assert_int_eq(rs_test_run_cli(t1, NULL, NULL), 0);
+    ck_assert_int_eq(rs_test_run_cli(t2, NULL, NULL), 0);
+    const char *keys[] = {"inner_onset_rpm", "pair_seated_onset_rpm", "pair_at_top_onset_rpm", "dynamic_trip_rpm"};
+    for (int i = 0; i < 4; i++)
+        ck_assert_rel(summary_value(s_fe, keys[i], NULL, 0), summary_value(s_cf, keys[i], NULL, 0), 1e-3);
+    char shipped[4096];
+    snprintf(shipped, sizeof shipped, "%s", rs_test_source_path("cases/trip_fe.cfg"));
+    const char *t3[] = {"trip", shipped, NULL};
+    ck_assert_int_eq(rs_test_run_cli(t3, NULL, NULL), 0);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("trip_cli");
@@ -205,6 +244,7 @@ int main(void)
     tcase_add_test(tc, no_trip_is_a_physics_refusal);
     tcase_add_test(tc, sweep_trends);
     tcase_add_test(tc, adjust_round_trip);
+    tcase_add_test(tc, fe_curves_feed_the_trip_solver);
     suite_add_tcase(s, tc);
     return rs_test_main(s);
 }

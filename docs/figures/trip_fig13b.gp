@@ -9,7 +9,7 @@ set output outfile
 set encoding utf8
 set datafile missing "?"
 set title "Trip speed against spindle.acceleration" font ",13"
-set xlabel "spindle.acceleration"
+set xlabel "spindle.acceleration [SI units]"
 set ylabel "speed [rpm]"
 set grid lc rgb "#dddddd"
 set mxtics 2

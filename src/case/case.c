@@ -7,6 +7,7 @@
 
 #include "case_impl.h"
 #include "rs_case.h"
+#include "rs_geom.h"
 
 static const char *const top_keys[] = {"spring", "rotation", "fe", NULL};
 static const char *const rotation_keys[] = {"speeds", "adjusting_end_positions", NULL};
@@ -17,7 +18,7 @@ static int read_fe(rs_reader *r, const config_setting_t *root, rs_fe_settings *f
     fe->model = RS_MODEL_BAR;
     fe->elements = 64;
     fe->mass = RS_MASS_CONSISTENT;
-    fe->per_coil = 24;
+    fe->per_coil = RS_MESH_PER_COIL_DEFAULT;
     fe->mesh[0] = '\0';
     fe->nonlinear = 0;
     const config_setting_t *g = rs_cfg_group(r, root, "", "fe", 0);
@@ -28,7 +29,7 @@ static int read_fe(rs_reader *r, const config_setting_t *root, rs_fe_settings *f
     ok &= rs_cfg_string(r, g, "fe", "model", 0, "bar", &model) == RS_OK;
     ok &= rs_cfg_int(r, g, "fe", "elements", 0, 64, &fe->elements) == RS_OK;
     ok &= rs_cfg_string(r, g, "fe", "mass", 0, "consistent", &mass) == RS_OK;
-    ok &= rs_cfg_int(r, g, "fe", "per_coil", 0, 24, &fe->per_coil) == RS_OK;
+    ok &= rs_cfg_int(r, g, "fe", "per_coil", 0, RS_MESH_PER_COIL_DEFAULT, &fe->per_coil) == RS_OK;
     ok &= rs_cfg_string(r, g, "fe", "mesh", 0, "", &mesh) == RS_OK;
     ok &= rs_cfg_bool(r, g, "fe", "nonlinear", 0, &fe->nonlinear) == RS_OK;
     if (!ok) return RS_ERR_INPUT;

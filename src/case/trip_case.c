@@ -239,7 +239,16 @@ static int read_spring_model(rs_reader *r, const config_setting_t *root, rs_trip
         tc->spring_model = RS_SPRINGS_STATIC;
     else if (strncmp(model, "curves:", 7) == 0 && model[7]) {
         tc->spring_model = RS_SPRINGS_CURVES;
-        rs_cfg_resolve_path(r->path, model + 7, tc->curves, sizeof tc->curves);
+        /* each comma-separated table resolved on its own */
+        char list[4096];
+        snprintf(list, sizeof list, "%s", model + 7);
+        tc->curves[0] = '\0';
+        for (char *save = NULL, *f = strtok_r(list, ",", &save); f; f = strtok_r(NULL, ",", &save)) {
+            char one[4096];
+            rs_cfg_resolve_path(r->path, f, one, sizeof one);
+            size_t used = strlen(tc->curves);
+            snprintf(tc->curves + used, sizeof tc->curves - used, "%s%s", used ? "," : "", one);
+        }
     } else {
         rs_diag_error(r->diag, r->path, rs_cfg_line(config_setting_get_member(root, "spring_model")),
                       "spring_model", "unknown model \"%s\" (expected \"closed_form\", \"static\" or "

@@ -153,7 +153,7 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     }
     if (status == RS_OK && a.plot) {
         char xlabel[400], title[400];
-        snprintf(xlabel, sizeof xlabel, "%s%s%s%s", a.key, a.unit[0] ? " [" : "", a.unit, a.unit[0] ? "]" : "");
+        snprintf(xlabel, sizeof xlabel, "%s [%s]", a.key, a.unit[0] ? a.unit : "SI units");
         snprintf(title, sizeof title, "Trip speed against %s", a.key);
         rs_xy_series s[3] = {{"time-domain simulation", n, x, yd, NULL, 0},
                              {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0},

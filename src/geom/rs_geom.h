@@ -22,7 +22,7 @@ typedef enum {
 #define RS_MESH_NAME_STRIKING "striking_end"
 const char *rs_mesh_group_name(int group);
 
-#define RS_MESH_PER_COIL_DEFAULT 24 /* elements per coil */
+#define RS_MESH_PER_COIL_DEFAULT 36 /* elements per coil */
 #define RS_MESH_PER_COIL_MIN 6
 
 /* A wire centreline made of 2-node line elements, in the FREE spring

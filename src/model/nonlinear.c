@@ -265,6 +265,42 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
             for (int j = 0; j < 12; j++) qg[3 * b + i][j] = sq[3 * i] * gt[0][j] + sq[3 * i + 1] * gt[1][j] + sq[3 * i + 2] * gt[2][j];
     }
     for (int j = 0; j < 12; j++) ga[j] = gt[0][j] * av[0] + gt[1][j] * av[1] + gt[2][j] * av[2];
+    /* - s_x E (d row_0 of G^T) E^T: the variation of the eta's of (N7), which
+     * multiply the sum of the torsional moments s_x = m_a1x + m_a2x.  With
+     * the local spins dw_r = G^T dp (frame) and dw_i (nodes),
+     * d(q_iL) = S(q_iL)(dw_r - dw_i) (docs/nonlinear.md N9) */
+    double sx = ma[0] + ma[3];
+    double q1l[3] = {eta11 * ql[1], eta12 * ql[1], dot3(r3, q1)}, q2l[3] = {eta21 * ql[1], eta22 * ql[1], dot3(r3, q2)};
+    double dq1[3][12], dq2[3][12], dq[3][12];
+    for (int node = 0; node < 2; node++) {
+        double sq[9];
+        skew3(node == 0 ? q1l : q2l, sq);
+        double (*dqi)[12] = node == 0 ? dq1 : dq2;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 12; j++) {
+                double v = sq[3 * i] * gt[0][j] + sq[3 * i + 1] * gt[1][j] + sq[3 * i + 2] * gt[2][j];
+                int c = j - (node == 0 ? 3 : 9);
+                if (c >= 0 && c < 3) v -= sq[3 * i + c];
+                dqi[i][j] = v;
+            }
+    }
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 12; j++) dq[i][j] = 0.5 * (dq1[i][j] + dq2[i][j]);
+    double kel[12][12]; /* local: - s_x sum_k v_k (d eta_k)^T */
+    memset(kel, 0, sizeof kel);
+    for (int j = 0; j < 12; j++) {
+        double deta = (dq[0][j] - eta * dq[1][j]) / ql[1];
+        double d11 = (dq1[0][j] - eta11 * dq[1][j]) / ql[1], d12 = (dq1[1][j] - eta12 * dq[1][j]) / ql[1];
+        double d21 = (dq2[0][j] - eta21 * dq[1][j]) / ql[1], d22 = (dq2[1][j] - eta22 * dq[1][j]) / ql[1];
+        kel[2][j] = -sx * deta / l;
+        kel[8][j] = sx * deta / l;
+        kel[3][j] = -sx * d12 / 2.0;
+        kel[4][j] = sx * d11 / 2.0;
+        kel[9][j] = -sx * d22 / 2.0;
+        kel[10][j] = sx * d21 / 2.0;
+    }
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 12; j++) qg[i][j] -= kel[i][j]; /* qg enters with a minus sign below */
     double ega[12];
     for (int b = 0; b < 4; b++) matvec3(rr, ga + 3 * b, ega + 3 * b);
     for (int ab = 0; ab < 4; ab++)
@@ -444,7 +480,7 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
         w->dfix[k] = lambda * m->fixed_u[k] - w->fixcur[k];
         if (w->dfix[k] != 0.0) pending = 1;
     }
-    double first = -1.0;
+    double first = -1.0, prev = HUGE_VAL;
     for (int it = 0;; it++) {
         int st = nl_assemble(w, 1);
         if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
@@ -461,7 +497,13 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
         if (w->opt.monitor) w->opt.monitor(w->opt.ctx, stage, stage == 1 ? lambda : omega, it, rf, rm);
         if (!isfinite(rf) || !isfinite(rm)) return RS_ERR_NUMERIC;
         double worst = fmax(rf, rm);
-        if (!pending && worst <= w->opt.rtol && (it == 0 || dr <= w->opt.reaction_rtol)) {
+        /* converged: the residual below rtol, or stalled at the round-off
+         * floor within 1e3 rtol (the axial force of a stiff wire is a small
+         * difference of large displacements: docs/nonlinear.md 4); and the
+         * reactions settled */
+        int small = worst <= w->opt.rtol || (it >= 2 && worst <= 1e3 * w->opt.rtol && worst > 0.3 * prev);
+        prev = worst;
+        if (!pending && small && (it == 0 || dr <= w->opt.reaction_rtol)) {
             *iters = it;
             if (!check_stable) return RS_OK;
             st = rs_solver_set_stiffness(w->solver, w->kt);
@@ -469,7 +511,7 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
             st = rs_solver_factorize(w->solver, omega);
             return st == RS_CRITICAL ? NL_UNSTABLE : st;
         }
-        if (first < 0.0) first = worst;
+        if (it <= 1) first = fmax(first, worst); /* it = 0 may precede the prescribed increments */
         if (it >= w->opt.max_iter || (it >= 3 && worst > 1e3 * first)) return RS_ERR_NUMERIC;
         /* K_T - omega^2 G (N11) on the analysed pattern */
         st = rs_solver_set_stiffness(w->solver, w->kt);
