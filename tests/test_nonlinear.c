@@ -331,7 +331,12 @@ START_TEST(test_linear_limit) {
     rs_model_point lin[4], nl[4];
     rs_diag *d = rs_diag_alloc();
     ck_assert_int_eq(rs_model_sweep(m, 2, omega, 2, z_a, lin, NULL, NULL, d), RS_OK);
-    int st = rs_model_sweep_nonlinear(m, &s, 2, omega, 2, z_a, nl, d);
+    iter_log lg = {0};
+    rs_nl_options opt;
+    rs_nl_options_default(&opt);
+    opt.monitor = log_iter;
+    opt.ctx = &lg;
+    int st = rs_model_sweep_nonlinear_opt(m, &s, &opt, 2, omega, 2, z_a, nl, d);
     if (st != RS_OK) print_diag(d);
     ck_assert_int_eq(st, RS_OK);
     double worst = 0.0;
