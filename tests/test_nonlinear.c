@@ -87,8 +87,9 @@ START_TEST(test_rigid_motion) {
             u1[i] = y1[i] - X1[i];
             u2[i] = y2[i] - X2[i];
         }
-        double f[12], k[144];
-        ck_assert_int_eq(rs_corot_beam(&sec, X1, X2, t0, u1, u2, q, q, f, k), RS_OK);
+        double f[12], k[144], e[9];
+        for (int i = 0; i < 9; i++) e[i] = q[i] - (i % 4 == 0 ? 1.0 : 0.0);
+        ck_assert_int_eq(rs_corot_beam(&sec, X1, X2, t0, u1, u2, e, e, f, k), RS_OK);
         for (int i = 0; i < 12; i++) fmax_all = fmax(fmax_all, fabs(f[i]));
     }
     /* scale: EA times the round-off of a length, 1e-16 of a 5 mm chord */
@@ -99,6 +100,18 @@ START_TEST(test_rigid_motion) {
 END_TEST
 
 /* ---- element: tangent against central differences ------------------------- */
+/* rs_corot_beam with full rotation matrices (it takes R - I) */
+static int corot_r(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
+                   const double u1[3], const double u2[3], const double R1[9], const double R2[9], double f[12],
+                   double k[144]) {
+    double e1[9], e2[9];
+    for (int i = 0; i < 9; i++) {
+        e1[i] = R1[i] - (i % 4 == 0 ? 1.0 : 0.0);
+        e2[i] = R2[i] - (i % 4 == 0 ? 1.0 : 0.0);
+    }
+    return rs_corot_beam(sec, X1, X2, t0, u1, u2, e1, e2, f, k);
+}
+
 static void perturb(const double u1[3], const double u2[3], const double R1[9], const double R2[9], int dof, double h,
                     double pu1[3], double pu2[3], double pR1[9], double pR2[9]) {
     memcpy(pu1, u1, 3 * sizeof *u1);
@@ -136,15 +149,15 @@ static double tangent_error(const double th1[3], const double th2[3], double str
         u2[i] = X1[i] + u1[i] + y2 + (i == 1 ? 3e-4 : 0.0) - X2[i];
     }
     double f[12], k[144];
-    ck_assert_int_eq(rs_corot_beam(&sec, X1, X2, t0, u1, u2, R1, R2, f, k), RS_OK);
+    ck_assert_int_eq(corot_r(&sec, X1, X2, t0, u1, u2, R1, R2, f, k), RS_OK);
     double worst = 0.0;
     for (int j = 0; j < 12; j++) {
         double h = j % 6 < 3 ? 1e-8 : 1e-6;
         double fp[12], fm[12], pu1[3], pu2[3], pR1[9], pR2[9];
         perturb(u1, u2, R1, R2, j, h, pu1, pu2, pR1, pR2);
-        rs_corot_beam(&sec, X1, X2, t0, pu1, pu2, pR1, pR2, fp, NULL);
+        corot_r(&sec, X1, X2, t0, pu1, pu2, pR1, pR2, fp, NULL);
         perturb(u1, u2, R1, R2, j, -h, pu1, pu2, pR1, pR2);
-        rs_corot_beam(&sec, X1, X2, t0, pu1, pu2, pR1, pR2, fm, NULL);
+        corot_r(&sec, X1, X2, t0, pu1, pu2, pR1, pR2, fm, NULL);
         double cn = 0.0, en = 0.0;
         for (int i = 0; i < 12; i++) {
             double fd = (fp[i] - fm[i]) / (2 * h);

@@ -1,6 +1,11 @@
 /* test_trip_cli.c: trip cases and the trip, sweep and adjust commands */
 /* SPDX-License-Identifier: MIT */
 #include <dirent.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <fcntl.h>
+#include <unistd.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -234,6 +239,80 @@ START_TEST(fe_curves_feed_the_trip_solver)
 }
 END_TEST
 
+START_TEST(interrupted_sweep_keeps_earlier_output)
+{
+    /* a long sweep killed midway leaves the earlier CSV as it was and no temporary file */
+    const char *dir = rs_test_tmpdir();
+    char csv[512];
+    snprintf(csv, sizeof csv, "%s/sweep.csv", dir);
+    FILE *f = fopen(csv, "w");
+    fputs("earlier output\n", f);
+    fclose(f);
+    int signals[2] = {SIGTERM, SIGINT};
+    for (int k = 0; k < 2; k++) {
+        pid_t pid = fork();
+        if (pid == 0) {
+            int null_fd = open("/dev/null", O_WRONLY);
+            dup2(null_fd, 1);
+            dup2(null_fd, 2);
+            execl(getenv("RS_BINARY"), "rotspring", "sweep", trip_case(), "--set", "spindle.acceleration=5:50:2000",
+                  "--csv", csv, (char *)NULL);
+            _exit(127);
+        }
+        /* wait until the sweep has started writing its temporary file */
+        int seen = 0;
+        for (int i = 0; i < 500 && !seen; i++) {
+            struct timespec ts = {0, 10000000};
+            nanosleep(&ts, NULL);
+            seen = rs_test_dir_entries(dir) == 2;
+        }
+        ck_assert_msg(seen, "no temporary file appeared");
+        struct timespec ts = {0, 200000000};
+        nanosleep(&ts, NULL);
+        kill(pid, signals[k]);
+        int status;
+        waitpid(pid, &status, 0);
+        ck_assert_msg(WIFSIGNALED(status) && WTERMSIG(status) == signals[k], "not killed by signal %d", signals[k]);
+        ck_assert_int_eq(rs_test_dir_entries(dir), 1);
+        char line[64] = "";
+        f = fopen(csv, "r");
+        ck_assert(fgets(line, sizeof line, f));
+        fclose(f);
+        ck_assert_str_eq(line, "earlier output\n");
+    }
+}
+END_TEST
+
+START_TEST(same_input_same_bytes)
+{
+    const char *dir = rs_test_tmpdir();
+    char a[512], b[512];
+    snprintf(a, sizeof a, "%s/a.csv", dir);
+    snprintf(b, sizeof b, "%s/b.csv", dir);
+    const char *r1[] = {"trip", trip_case(), "--csv", a, NULL};
+    const char *r2[] = {"trip", trip_case(), "--csv", b, NULL};
+    char *o1 = NULL, *o2 = NULL;
+    ck_assert_int_eq(rs_test_run_cli(r1, &o1, NULL), 0);
+    ck_assert_int_eq(rs_test_run_cli(r2, &o2, NULL), 0);
+    /* stdout names the output file; compare the rest */
+    ck_assert_int_eq(strlen(o1), strlen(o2));
+    free(o1);
+    free(o2);
+    FILE *fa = fopen(a, "rb"), *fb = fopen(b, "rb");
+    int ca, cb;
+    long n = 0;
+    do {
+        ca = fgetc(fa);
+        cb = fgetc(fb);
+        ck_assert_msg(ca == cb, "trajectories differ at byte %ld", n);
+        n++;
+    } while (ca != EOF);
+    fclose(fa);
+    fclose(fb);
+    ck_assert(n > 1000);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("trip_cli");
@@ -245,6 +324,8 @@ int main(void)
     tcase_add_test(tc, sweep_trends);
     tcase_add_test(tc, adjust_round_trip);
     tcase_add_test(tc, fe_curves_feed_the_trip_solver);
+    tcase_add_test(tc, interrupted_sweep_keeps_earlier_output);
+    tcase_add_test(tc, same_input_same_bytes);
     suite_add_tcase(s, tc);
     return rs_test_main(s);
 }

@@ -97,6 +97,16 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
            *yd = calloc((size_t)n, sizeof *yd), *yo = calloc((size_t)n, sizeof *yo);
     char (*seq)[48] = calloc((size_t)n, sizeof *seq);
     if (!x || !yp || !yd || !yo || !seq) status = RS_ERR_NOMEM;
+    /* the CSV grows row by row in its temporary file and appears only when complete */
+    rs_outfile csv;
+    int csv_open = 0;
+    if (status == RS_OK && a.csv) {
+        status = rs_outfile_open(&csv, a.csv, d);
+        csv_open = status == RS_OK;
+        if (csv_open)
+            fprintf(csv.f, "%s [%s],inner_onset_rpm,paper_trip_rpm,dynamic_trip_rpm,sequence\n", a.key,
+                    a.unit[0] ? a.unit : "SI");
+    }
     printf("Sweep of %s from %g to %g%s%s in %d steps (case %s)\n", a.key, a.from, a.to, a.unit[0] ? " " : "",
            a.unit, n, a.case_path);
     printf("  %14s %14s %14s %14s  %s\n", a.unit[0] ? a.unit : "value (SI)", "inner onset rpm", "paper rpm",
@@ -129,26 +139,26 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
             printf("  %14.6g %s %s %s  %s%s\n", x[i], rs_cli_cell(c1, 32, yo[i]), rs_cli_cell(c2, 32, yp[i]),
                    rs_cli_cell(c3, 32, yd[i]), seq[i],
                    early ? "  (onset below spindle.start: trips as soon as it starts)" : "");
+            fflush(stdout);
+            if (csv_open) {
+                char buf[40];
+                fprintf(csv.f, "%s", rs_fmt_g17(buf, sizeof buf, x[i]));
+                csv_cell(csv.f, yo[i], 1);
+                csv_cell(csv.f, yp[i], 1);
+                csv_cell(csv.f, yd[i], 1);
+                fprintf(csv.f, ",\"%s\"\n", seq[i]);
+                fflush(csv.f);
+            }
         }
         rs_cli_laws_free(&laws);
         rs_trip_case_free(&tc);
     }
-    if (status == RS_OK && a.csv) {
-        rs_outfile o;
-        status = rs_outfile_open(&o, a.csv, d);
+    if (csv_open) {
         if (status == RS_OK) {
-            fprintf(o.f, "%s [%s],inner_onset_rpm,paper_trip_rpm,dynamic_trip_rpm,sequence\n", a.key,
-                    a.unit[0] ? a.unit : "SI");
-            for (int i = 0; i < n; i++) {
-                char buf[40];
-                fprintf(o.f, "%s", rs_fmt_g17(buf, sizeof buf, x[i]));
-                csv_cell(o.f, yo[i], 1);
-                csv_cell(o.f, yp[i], 1);
-                csv_cell(o.f, yd[i], 1);
-                fprintf(o.f, ",%s\n", seq[i]);
-            }
-            status = rs_outfile_commit(&o, d);
+            status = rs_outfile_commit(&csv, d);
             if (status == RS_OK) printf("\nCSV written to %s\n", a.csv);
+        } else {
+            rs_outfile_abort(&csv);
         }
     }
     if (status == RS_OK && a.plot) {

@@ -13,13 +13,6 @@
 /* ---- small 3-vector and rotation helpers --------------------------------- */
 static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-static void cross3(const double a[3], const double b[3], double c[3])
-{
-    c[0] = a[1] * b[2] - a[2] * b[1];
-    c[1] = a[2] * b[0] - a[0] * b[2];
-    c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 static void skew3(const double v[3], double s[9])
 {
     s[0] = 0.0, s[1] = -v[2], s[2] = v[1];
@@ -43,8 +36,23 @@ static void matTvec3(const double a[9], const double v[3], double y[3])
     for (int i = 0; i < 3; i++) y[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
 }
 
-/* exp(S(theta)) by Rodrigues' formula (N2), series below 1e-4 rad. */
-static void rot_exp(const double th[3], double r[9])
+/* Rotation vector of R = I + dev, |theta| < pi (N2), from the deviation so
+ * that small rotations keep their relative precision; atan2 keeps the angle
+ * exact near 0. */
+static void rot_log_dev(const double dev[9], double th[3])
+{
+    double v[3] = {0.5 * (dev[7] - dev[5]), 0.5 * (dev[2] - dev[6]), 0.5 * (dev[3] - dev[1])};
+    double s = sqrt(dot3(v, v)), c = 1.0 + 0.5 * (dev[0] + dev[4] + dev[8]);
+    double a = atan2(s, c), f;
+    if (a < 1e-4)
+        f = 1.0 + a * a / 6.0 + 7.0 * a * a * a * a / 360.0; /* a / sin a */
+    else
+        f = a / s;
+    for (int i = 0; i < 3; i++) th[i] = f * v[i];
+}
+
+/* exp(S(theta)) - I by Rodrigues' formula (N2), series below 1e-4 rad. */
+static void rot_exp_dev(const double th[3], double r[9])
 {
     double a2 = dot3(th, th), a = sqrt(a2), sa, ca;
     if (a < 1e-4) {
@@ -57,20 +65,7 @@ static void rot_exp(const double th[3], double r[9])
     double s[9], s2[9];
     skew3(th, s);
     mul3(s, s, s2);
-    for (int i = 0; i < 9; i++) r[i] = (i % 4 == 0 ? 1.0 : 0.0) + sa * s[i] + ca * s2[i];
-}
-
-/* Rotation vector of r, |theta| < pi (N2); atan2 keeps small angles exact. */
-static void rot_log(const double r[9], double th[3])
-{
-    double v[3] = {0.5 * (r[7] - r[5]), 0.5 * (r[2] - r[6]), 0.5 * (r[3] - r[1])};
-    double s = sqrt(dot3(v, v)), c = 0.5 * (r[0] + r[4] + r[8] - 1.0);
-    double a = atan2(s, c), f;
-    if (a < 1e-4)
-        f = 1.0 + a * a / 6.0 + 7.0 * a * a * a * a / 360.0; /* a / sin a */
-    else
-        f = a / s;
-    for (int i = 0; i < 3; i++) th[i] = f * v[i];
+    for (int i = 0; i < 9; i++) r[i] = sa * s[i] + ca * s2[i];
 }
 
 /* Ts^-1(theta) = c1 I + c2 theta theta^T - S(theta)/2 (N5), with
@@ -98,7 +93,7 @@ static void ts_inverse(const double th[3], double t[9], double *c2_out, double *
 
 /* ---- the corotational element ------------------------------------------- */
 int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
-                  const double u1[3], const double u2[3], const double R1[9], const double R2[9], double f[12],
+                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
                   double k[144])
 {
     double D[3], du[3], dx[3];
@@ -111,32 +106,66 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
     if (!(l0 > 0.0) || !(l > 0.0) || !isfinite(l)) return RS_ERR_NUMERIC;
     /* (N3) u_bar = l - l0 from the displacements, free of cancellation */
     double ubar = (2.0 * dot3(D, du) + dot3(du, du)) / (l + l0);
-    double r1[3] = {dx[0] / l, dx[1] / l, dx[2] / l};
-    /* (N4) corotated frame: r1 along the chord, r3 = r1 x q, q the mean of
-     * the nodal images of the reference e2 */
-    const double *e2 = t0 + 3;
-    double q1[3], q2[3], q[3], r2[3], r3[3];
-    matvec3(R1, e2, q1);
-    matvec3(R2, e2, q2);
-    for (int i = 0; i < 3; i++) q[i] = 0.5 * (q1[i] + q2[i]);
-    cross3(r1, q, r3);
-    double n3 = sqrt(dot3(r3, r3));
+    /* (N4) corotated frame Rr = [r1 r2 r3]: r1 along the chord, r3 = r1 x q
+     * normalised, q the mean of the nodal images of the reference e2.  It
+     * is built in the reference frame R0 = t0^T as Rr = R0 (I + F), with the
+     * deviations F computed directly, so that small deformations keep their
+     * relative precision (docs/nonlinear.md 4). */
+    double da[3], db[3], dc[3], g2[3], g3[3], ebar[2][9];
+    matvec3(t0, du, da); /* R0^T du */
+    da[0] -= ubar;
+    for (int i = 0; i < 3; i++) da[i] /= l; /* R0^T r1 - e_x */
+    for (int node = 0; node < 2; node++) { /* R0^T E_i R0 */
+        const double *e = node == 0 ? E1 : E2;
+        double tmp[9];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) tmp[3 * i + j] = e[3 * i] * t0[3 * j] + e[3 * i + 1] * t0[3 * j + 1] + e[3 * i + 2] * t0[3 * j + 2];
+        mul3(t0, tmp, ebar[node]);
+    }
+    for (int i = 0; i < 3; i++) db[i] = 0.5 * (ebar[0][3 * i + 1] + ebar[1][3 * i + 1]); /* R0^T q - e_y */
+    /* (e_x + a) x (e_y + b) = e_z + c, expanded so that c has no cancellation */
+    dc[0] = da[1] * db[2] - da[2] * (1.0 + db[1]);
+    dc[1] = da[2] * db[0] - (1.0 + da[0]) * db[2];
+    dc[2] = (da[0] + db[1] + da[0] * db[1]) - da[1] * db[0];
+    double n3m1 = (2.0 * dc[2] + dot3(dc, dc)), n3;
+    n3 = sqrt(1.0 + n3m1);
     if (!(n3 > 1e-8)) return RS_ERR_NUMERIC;
-    for (int i = 0; i < 3; i++) r3[i] /= n3;
-    cross3(r3, r1, r2);
-    double rr[9]; /* columns r1 r2 r3 */
-    for (int i = 0; i < 3; i++) rr[3 * i] = r1[i], rr[3 * i + 1] = r2[i], rr[3 * i + 2] = r3[i];
-    /* reference frame R0 = t0^T (columns e1 e2 e3); R_bar_i = Rr^T R_i R0 */
-    double r0[9], th[2][3];
+    n3m1 /= (n3 + 1.0); /* |e_z + c| - 1 */
+    for (int i = 0; i < 3; i++) g3[i] = (dc[i] - (i == 2 ? n3m1 : 0.0)) / n3; /* R0^T r3 - e_z */
+    /* r2 = r3 x r1: (e_z + g3) x (e_x + a) - e_y */
+    g2[0] = g3[1] * da[2] - (1.0 + g3[2]) * da[1];
+    g2[1] = (da[0] + g3[2] + g3[2] * da[0]) - g3[0] * da[2];
+    g2[2] = g3[0] * da[1] - g3[1] * (1.0 + da[0]);
+    double fdev[9]; /* F: columns a, g2, g3 */
+    for (int i = 0; i < 3; i++) fdev[3 * i] = da[i], fdev[3 * i + 1] = g2[i], fdev[3 * i + 2] = g3[i];
+    double rr[9], r0[9]; /* Rr = R0 (I + F), R0 = t0^T */
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) r0[3 * i + j] = t0[3 * j + i];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            rr[3 * i + j] = r0[3 * i + j] + r0[3 * i] * fdev[j] + r0[3 * i + 1] * fdev[3 + j] + r0[3 * i + 2] * fdev[6 + j];
+    double r1[3] = {rr[0], rr[3], rr[6]}, r2[3] = {rr[1], rr[4], rr[7]}, r3[3] = {rr[2], rr[5], rr[8]};
+    /* nodal images of e2 (global), for the eta's of (N7) */
+    const double *e2 = t0 + 3;
+    double q1[3], q2[3], q[3];
+    matvec3(E1, e2, q1);
+    matvec3(E2, e2, q2);
+    for (int i = 0; i < 3; i++) {
+        q1[i] += e2[i];
+        q2[i] += e2[i];
+        q[i] = 0.5 * (q1[i] + q2[i]);
+    }
+    /* local rotations (N5): R_bar_i = Rr^T R_i R0 = (I + F)^T (I + Ebar_i),
+     * deviation F^T + Ebar_i + F^T Ebar_i */
+    double th[2][3];
     for (int node = 0; node < 2; node++) {
-        double a[9], rb[9];
-        mul3(node == 0 ? R1 : R2, r0, a);
+        double dev[9];
+        const double *eb = ebar[node];
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
-                rb[3 * i + j] = rr[i] * a[j] + rr[3 + i] * a[3 + j] + rr[6 + i] * a[6 + j];
-        rot_log(rb, th[node]);
+                dev[3 * i + j] = fdev[3 * j + i] + eb[3 * i + j] +
+                                 (fdev[i] * eb[j] + fdev[3 + i] * eb[3 + j] + fdev[6 + i] * eb[6 + j]);
+        rot_log_dev(dev, th[node]);
         if (!(dot3(th[node], th[node]) < 2.0)) return RS_ERR_NUMERIC; /* local rotation beyond 1.4 rad */
     }
     /* (N6) local stiffness: the linear element (H8) on (u_bar, theta_bar_1,
@@ -338,7 +367,7 @@ typedef struct nl_work {
     int *elem;        /* n_elem x 2 node indices */
     double *t0;       /* n_elem x 9 reference frames (rows e1 e2 e3) */
     double *ut;       /* n_node x 3 translations [m] */
-    double *rot;      /* n_node x 9 nodal rotation from the reference */
+    double *rot;      /* n_node x 9 nodal rotation from the reference, minus I */
     double *fixcur;   /* n_fixed: value now imposed on each constrained dof [m, rad] */
     double *fint, *fext, *res, *du, *dfix, *xp, *rhs;
     double *rprev;    /* n_fixed: reactions of the previous iterate */
@@ -381,7 +410,7 @@ static void nl_reset(nl_work *w)
     const rs_model *m = w->m;
     memset(w->ut, 0, (size_t)m->n_node * 3 * sizeof *w->ut);
     for (int i = 0; i < m->n_node; i++)
-        for (int c = 0; c < 9; c++) w->rot[9 * i + c] = c % 4 == 0 ? 1.0 : 0.0;
+        for (int c = 0; c < 9; c++) w->rot[9 * i + c] = 0.0; /* R - I */
     memset(w->fixcur, 0, ((size_t)m->n_fixed + 1) * sizeof *w->fixcur);
 }
 
@@ -523,10 +552,12 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
         w->iterations++;
         for (int i = 0; i < m->n_node; i++) {
             for (int c = 0; c < 3; c++) w->ut[3 * i + c] += w->du[6 * i + c];
-            double q[9], r[9];
-            rot_exp(w->du + 6 * i + 3, q); /* spin update R <- exp(S(dw)) R (N2) */
-            mul3(q, w->rot + 9 * i, r);
-            memcpy(w->rot + 9 * i, r, sizeof r);
+            /* spin update R <- exp(S(dw)) R (N2), kept as E = R - I:
+             * E <- X + X E + E with X = exp(S(dw)) - I */
+            double x[9], xe[9], *e = w->rot + 9 * i;
+            rot_exp_dev(w->du + 6 * i + 3, x);
+            mul3(x, e, xe);
+            for (int c = 0; c < 9; c++) e[c] += x[c] + xe[c];
         }
         for (int k = 0; k < m->n_fixed; k++) {
             w->fixcur[k] += w->dfix[k];
@@ -660,7 +691,7 @@ static void nl_displacement(const nl_work *w, double *u)
 {
     for (int i = 0; i < w->m->n_node; i++) {
         for (int c = 0; c < 3; c++) u[6 * i + c] = w->ut[3 * i + c];
-        rot_log(w->rot + 9 * i, u + 6 * i + 3);
+        rot_log_dev(w->rot + 9 * i, u + 6 * i + 3);
     }
 }
 
