@@ -81,4 +81,24 @@ int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d);
 int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_result *r, const rs_trip_traj *tr,
                       rs_diag *d);
 
+/* ---- VTK (src/output/vtk.c) ---- */
+#include "rs_model.h"
+/* Write the solved helix model m (displacement u, n_dof, from
+ * rs_model_solve_point at speed omega [rad/s] and offset z_a [m]; s the
+ * spring m was built for) as a VTK XML UnstructuredGrid, ASCII (.vtu):
+ * points = the free-spring mesh shifted by z_a along the spring axis (the
+ * frame of docs/theory.md 1), one VTK_LINE cell per beam.  Point data:
+ * displacement_m and rotation_rad (vectors), seat (0 wire, 1 adjusting, 2
+ * striking).  Cell data at each element's midpoint, wire frame (e1 along the
+ * wire): axial_force_N (tension > 0), torque_Nm, bending_moment_e2_Nm,
+ * bending_moment_e3_Nm, bending_moment_Nm, shear_force_N, torsion_stress_Pa
+ * 16 |T| / (pi d^3), direct_shear_stress_Pa 4 |V| / (3 A), shear_stress_Pa
+ * (their sum), bending_stress_Pa 32 |M| / (pi d^3), group; from the linear
+ * element end forces k_e u_e less the element's own centrifugal load
+ * (docs/nonlinear.md 6).  Field data: omega_rad_s, speed_rpm, z_a_m.
+ * Through a temporary file renamed on success.  RS_OK; RS_ERR_NUMERIC (u or
+ * a result not finite), RS_ERR_INPUT (not a helix model of s), RS_ERR_IO. */
+int rs_vtk_write_helix(const char *path, const rs_model *m, const double *u, double omega, double z_a,
+                       const rs_spring *s, rs_diag *d);
+
 #endif /* RS_OUTPUT_H */
