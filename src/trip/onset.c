@@ -243,8 +243,9 @@ int rs_trip_statics(const rs_trip_params *p, rs_trip_static *s, rs_diag *d)
             (p->m_h1 + p->m_h2) * s->pair_seated.omega * s->pair_seated.omega > s->k1_eff;
     } else {
         const rs_trip_onset *need[3] = {&s->inner_top, &s->pair_top, &s->pair_stroke};
-        const char *what[3] = {"inner plunger equilibrium at the top", "pair onset with the inner "
-                               "plunger at the top (P31)", "pair equilibrium at the stroke end"};
+        const char *what[3] = {"inner plunger equilibrium at the top",
+                               "pair onset with the inner plunger at the top (P31)",
+                               "pair equilibrium at the stroke end"};
         for (int i = 0; i < 3; i++)
             if (need[i]->status != RS_OK) {
                 report(d, what[i], need[i], p);
