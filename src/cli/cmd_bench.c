@@ -1,0 +1,214 @@
+/* cmd_bench.c: rotspring bench: assembly, CHOLMOD analyse/factorise/solve timings and memory vs mesh size */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+#include "cli.h"
+#include "rs_formula.h"
+#include "rs_geom.h"
+#include "rs_model.h"
+#include "rs_solve.h"
+
+#define BENCH_RHS 10
+#define SWEEP_SPEEDS 100
+#define SWEEP_OFFSETS 10
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double max_rss_mb(void)
+{
+    struct rusage ru;
+    if (getrusage(RUSAGE_SELF, &ru) != 0) return NAN;
+    return (double)ru.ru_maxrss / 1024.0; /* Linux: kilobytes */
+}
+
+/* The shipped inner spring (cases/inner.cfg) with n_active coils of the
+ * same pitch, so that longer springs only add coils. */
+static rs_spring bench_spring(double n_active)
+{
+    rs_spring s;
+    memset(&s, 0, sizeof s);
+    snprintf(s.name, sizeof s.name, "inner");
+    s.wire_d = 1.6e-3;
+    s.mean_d = 12e-3;
+    s.n_active = n_active;
+    s.n_dead = 1.0;
+    double pitch = (40e-3 - 3 * 1.6e-3) / 8.0; /* 4.4 mm as the shipped spring */
+    s.free_length = s.wire_d * (1.0 + 2.0 * s.n_dead) + n_active * pitch;
+    s.installed_length = s.free_length * 34.0 / 40.0;
+    s.youngs = 206e9;
+    s.poisson = 0.3;
+    s.density = 7850;
+    rs_spring_derive(&s);
+    return s;
+}
+
+typedef struct bench_row {
+    int n_dof, n_free;
+    size_t nnz_a, nnz_l;
+    double t_assemble, t_analyze, t_factor, t_solve; /* [s] */
+    double cholmod_mb, rss_mb;                       /* [MB] */
+} bench_row;
+
+static int bench_size(int per_coil, double n_active, bench_row *row, rs_diag *d)
+{
+    rs_spring s = bench_spring(n_active);
+    double t0 = now();
+    rs_mesh *mesh = rs_mesh_helix(&s, per_coil, d);
+    rs_model *m = mesh ? rs_model_build_helix(&s, mesh, d) : NULL;
+    rs_solver *sol = m ? rs_solver_alloc(m->K, m->G, m->fixed, m->n_fixed, d) : NULL;
+    double t1 = now();
+    int status = sol ? RS_OK : RS_ERR_NOMEM;
+    size_t n = m ? (size_t)m->n_dof : 0;
+    double *f = NULL, *x0 = NULL, *u = NULL, *ufix = NULL;
+    if (status == RS_OK) {
+        f = malloc(n * BENCH_RHS * sizeof *f);
+        x0 = malloc(n * sizeof *x0);
+        u = malloc(n * BENCH_RHS * sizeof *u);
+        ufix = malloc(((size_t)m->n_fixed + 1) * BENCH_RHS * sizeof *ufix);
+        if (!f || !x0 || !u || !ufix) {
+            rs_diag_error(d, NULL, 0, "bench", "out of memory for %zu dofs", n);
+            status = RS_ERR_NOMEM;
+        }
+    }
+    double t2 = t1, t3 = t1, t4 = t1;
+    if (status == RS_OK) status = rs_solver_analyze(sol);
+    t2 = now();
+    if (status == RS_OK) status = rs_solver_factorize(sol, 0.0);
+    t3 = now();
+    if (status == RS_OK) {
+        /* 10 load cases: the centrifugal load shapes G x0 at 10 offsets, each
+         * with the precompression prescribed */
+        for (int j = 0; j < BENCH_RHS; j++) {
+            double z_a = -0.5 * s.installed_length + 1e-3 * j;
+            for (size_t i = 0; i < n; i++) x0[i] = m->pos[i] + z_a * m->shift[i];
+            rs_triplet_mult(m->G, x0, f + (size_t)j * n);
+            for (int k = 0; k < m->n_fixed; k++) ufix[(size_t)j * (size_t)m->n_fixed + (size_t)k] = m->fixed_u[k];
+        }
+        t3 = now(); /* the load set-up is not the solve */
+        status = rs_solver_solve(sol, BENCH_RHS, f, ufix, u, NULL);
+    }
+    t4 = now();
+    if (status == RS_OK) {
+        rs_solver_stats(sol, &row->n_dof, &row->n_free, &row->nnz_a, &row->nnz_l);
+        row->t_assemble = t1 - t0;
+        row->t_analyze = t2 - t1;
+        row->t_factor = t3 - t2;
+        row->t_solve = t4 - t3;
+        row->cholmod_mb = (double)rs_solver_peak_memory(sol) / 1048576.0;
+        row->rss_mb = max_rss_mb();
+    }
+    if (status == RS_CRITICAL) {
+        rs_diag_error(d, NULL, 0, "bench", "the %zu-dof model is not positive definite at rest", n);
+        status = RS_ERR_NUMERIC;
+    }
+    free(f);
+    free(x0);
+    free(u);
+    free(ufix);
+    rs_solver_free(sol);
+    rs_model_free(m);
+    rs_mesh_free(mesh);
+    return status;
+}
+
+/* The Figure-11 sweep: 100 speeds x 10 offsets on the shipped inner spring
+ * (24 per coil) through rs_model_sweep; best and median of repeats [s]. */
+static int bench_sweep(int per_coil, int repeats, int *n_dof, double *best, double *median, rs_diag *d)
+{
+    rs_spring s = bench_spring(8.0);
+    rs_mesh *mesh = rs_mesh_helix(&s, per_coil, d);
+    rs_model *m = mesh ? rs_model_build_helix(&s, mesh, d) : NULL;
+    double omega[SWEEP_SPEEDS], z_a[SWEEP_OFFSETS], t[32];
+    rs_model_point *out = malloc((size_t)SWEEP_SPEEDS * SWEEP_OFFSETS * sizeof *out);
+    int status = m && out ? RS_OK : RS_ERR_NOMEM;
+    for (int i = 0; i < SWEEP_SPEEDS; i++) omega[i] = 6000.0 * RS_RPM * i / (SWEEP_SPEEDS - 1);
+    for (int j = 0; j < SWEEP_OFFSETS; j++) z_a[j] = -17e-3 + 3e-3 * j;
+    if (repeats > 32) repeats = 32;
+    for (int r = 0; status == RS_OK && r < repeats; r++) {
+        double t0 = now();
+        status = rs_model_sweep(m, SWEEP_SPEEDS, omega, SWEEP_OFFSETS, z_a, out, NULL, NULL, d);
+        t[r] = now() - t0;
+    }
+    if (status == RS_OK) {
+        for (int i = 1; i < repeats; i++) /* insertion sort */
+            for (int k = i; k > 0 && t[k - 1] > t[k]; k--) {
+                double x = t[k];
+                t[k] = t[k - 1];
+                t[k - 1] = x;
+            }
+        *best = t[0];
+        *median = t[repeats / 2];
+        *n_dof = m->n_dof;
+    }
+    free(out);
+    rs_model_free(m);
+    rs_mesh_free(mesh);
+    return status;
+}
+
+/* Declared here until cli.h lists it with the other commands. */
+int rs_cmd_bench(int argc, char **argv, rs_diag *d);
+
+int rs_cmd_bench(int argc, char **argv, rs_diag *d)
+{
+    int max_dofs = 1100000, quick = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--quick"))
+            quick = 1;
+        else if (!strcmp(argv[i], "--max-dofs") && i + 1 < argc) {
+            int st = rs_cli_parse_int(d, "bench", "--max-dofs", argv[++i], 1000, 100000000, &max_dofs);
+            if (st != RS_OK) return st;
+        } else
+            return rs_cli_usage_error(d, "bench", "unknown argument \"%s\" (expects [--max-dofs N] [--quick])",
+                                      argv[i]);
+    }
+    if (quick && max_dofs > 100000) max_dofs = 100000;
+    /* active coils at 24 elements per coil: dofs = 6 (24 (n_a + 2) + 1) */
+    static const double n_active[] = {8, 40, 137, 415, 1387, 3470, 6942};
+    const char *threads = getenv("OMP_NUM_THREADS");
+    printf("rotspring bench: inner spring (d 1.6 mm, D 12 mm, pitch 4.4 mm); sizes: 24 elements per coil, n_a varied;\n"
+           "times from clock_gettime(CLOCK_MONOTONIC); OMP_NUM_THREADS=%s\n",
+           threads ? threads : "(unset)");
+    /* the sweep first, in a fresh process: the large meshes below leave
+     * glibc's heap and mmap threshold in a state that flatters later runs */
+    const int sweep_pc[2] = {RS_MESH_PER_COIL_DEFAULT, 24};
+    for (int k = 0; k < 2; k++) {
+        if (k == 1 && sweep_pc[1] == sweep_pc[0]) break;
+        int n_dof = 0;
+        double best = 0, median = 0;
+        int st = bench_sweep(sweep_pc[k], quick ? 3 : 11, &n_dof, &best, &median, d);
+        if (st != RS_OK) return st;
+        printf("Figure-11 sweep, %d speeds x %d offsets through rs_model_sweep, %d per coil (%d dofs): "
+               "best %.4f s, median %.4f s\n",
+               SWEEP_SPEEDS, SWEEP_OFFSETS, sweep_pc[k], n_dof, best, median);
+    }
+    printf("\n%9s %9s %11s %11s %9s %9s %9s %9s %10s %10s %9s\n", "dofs", "free", "nnz(A)", "nnz(L)", "assemble",
+           "analyze", "factor", "solve10", "CHOLMOD", "max RSS", "us/dof");
+    printf("%9s %9s %11s %11s %9s %9s %9s %9s %10s %10s %9s\n", "", "", "", "", "[s]", "[s]", "[s]", "[s]", "[MB]", "[MB]",
+           "(total)");
+    fflush(stdout);
+    for (size_t k = 0; k < sizeof n_active / sizeof *n_active; k++) {
+        int dofs = 6 * (24 * ((int)n_active[k] + 2) + 1);
+        if (dofs > max_dofs) break;
+        bench_row row;
+        memset(&row, 0, sizeof row);
+        int st = bench_size(24, n_active[k], &row, d);
+        if (st != RS_OK) return st;
+        double total = row.t_assemble + row.t_analyze + row.t_factor + row.t_solve;
+        printf("%9d %9d %11zu %11zu %9.4f %9.4f %9.4f %9.4f %10.1f %10.1f %9.3f\n", row.n_dof, row.n_free, row.nnz_a,
+               row.nnz_l, row.t_assemble, row.t_analyze, row.t_factor, row.t_solve, row.cholmod_mb, row.rss_mb,
+               1e6 * total / row.n_dof);
+        fflush(stdout);
+    }
+    return RS_OK;
+}

@@ -1,0 +1,286 @@
+/* test_vtk.c: VTK output of a solved helix: well-formed XML, finite values, wire torque F D / 2 */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_formula.h"
+#include "rs_geom.h"
+#include "rs_model.h"
+#include "rs_output.h"
+#include "rs_test.h"
+#include "rs_util.h"
+
+static rs_spring inner_spring(void) {
+    rs_spring s = {0};
+    snprintf(s.name, sizeof s.name, "inner");
+    s.wire_d = 1.6e-3;
+    s.mean_d = 12e-3;
+    s.n_active = 8;
+    s.n_dead = 1;
+    s.free_length = 40e-3;
+    s.installed_length = 34e-3;
+    s.youngs = 206e9;
+    s.poisson = 0.3;
+    s.density = 7850;
+    rs_spring_derive(&s);
+    return s;
+}
+
+static void print_diag(const rs_diag *d) {
+    for (int i = 0; i < d->n; i++) fprintf(stderr, "  diag: %s\n", d->text[i]);
+}
+
+static char *slurp(const char *path) {
+    FILE *f = fopen(path, "rb");
+    ck_assert_ptr_nonnull(f);
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *buf = malloc((size_t)n + 1);
+    ck_assert_uint_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
+    buf[n] = '\0';
+    fclose(f);
+    return buf;
+}
+
+static int count(const char *text, const char *what) {
+    int n = 0;
+    for (const char *p = strstr(text, what); p; p = strstr(p + 1, what)) n++;
+    return n;
+}
+
+/* Values of the DataArray called name: a new array of *n doubles. */
+static double *data_array(const char *text, const char *name, int *n) {
+    char key[128];
+    snprintf(key, sizeof key, "Name=\"%s\"", name);
+    const char *p = strstr(text, key);
+    ck_assert_msg(p != NULL, "no DataArray %s", name);
+    p = strchr(p, '>') + 1;
+    const char *end = strstr(p, "</DataArray>");
+    int cap = 1024;
+    double *v = malloc((size_t)cap * sizeof *v);
+    *n = 0;
+    while (p < end) {
+        char *q;
+        double x = strtod(p, &q);
+        if (q == p) break;
+        if (*n == cap) v = realloc(v, (size_t)(cap *= 2) * sizeof *v);
+        v[(*n)++] = x;
+        p = q;
+    }
+    return v;
+}
+
+typedef struct {
+    rs_spring s;
+    rs_model *m;
+    double *u;
+    rs_model_point pt;
+    char path[512];
+    char *text;
+} vtk_case;
+
+static void write_case(vtk_case *c, double omega, double z_a) {
+    c->s = inner_spring();
+    rs_diag *d = rs_diag_alloc();
+    rs_mesh *mesh = rs_mesh_helix(&c->s, 24, d);
+    c->m = rs_model_build_helix(&c->s, mesh, d);
+    ck_assert_ptr_nonnull(c->m);
+    c->u = malloc((size_t)c->m->n_dof * sizeof *c->u);
+    ck_assert_int_eq(rs_model_solve_point(c->m, omega, z_a, c->u, &c->pt, d), RS_OK);
+    ck_assert_int_eq(c->pt.status, RS_OK);
+    snprintf(c->path, sizeof c->path, "%s/inner.vtu", rs_test_tmpdir());
+    int st = rs_vtk_write_helix(c->path, c->m, c->u, omega, z_a, &c->s, d);
+    if (st != RS_OK) print_diag(d);
+    ck_assert_int_eq(st, RS_OK);
+    c->text = slurp(c->path);
+    rs_mesh_free(mesh);
+    rs_diag_free(d);
+}
+
+static void free_case(vtk_case *c) {
+    free(c->u);
+    free(c->text);
+    rs_model_free(c->m);
+}
+
+/* well-formed: xmllint when installed, else balanced tags; counts match */
+START_TEST(test_well_formed) {
+    vtk_case c;
+    write_case(&c, 3300 * RS_RPM, -13e-3);
+    const char *t = c.text;
+    if (system("command -v xmllint > /dev/null 2>&1") == 0) {
+        char cmd[700];
+        snprintf(cmd, sizeof cmd, "xmllint --noout '%s'", c.path);
+        ck_assert_int_eq(system(cmd), 0);
+    } else {
+        printf("xmllint not installed: tag counts only\n");
+    }
+    const char *tags[] = {"VTKFile", "UnstructuredGrid", "Piece", "PointData", "CellData", "Points", "Cells",
+                          "FieldData"};
+    for (size_t i = 0; i < sizeof tags / sizeof *tags; i++) {
+        char open[64], close[64];
+        snprintf(open, sizeof open, "<%s", tags[i]);
+        snprintf(close, sizeof close, "</%s>", tags[i]);
+        ck_assert_int_eq(count(t, open), 1);
+        ck_assert_int_eq(count(t, close), 1);
+    }
+    ck_assert_int_eq(count(t, "<DataArray"), count(t, "</DataArray>"));
+    ck_assert_int_eq(count(t, "<DataArray"), 3 + 3 + 11 + 1 + 3);
+    ck_assert_ptr_nonnull(strstr(t, "type=\"UnstructuredGrid\""));
+    char piece[128];
+    int n_elem = 240; /* 10 coils x 24 */
+    snprintf(piece, sizeof piece, "NumberOfPoints=\"%d\" NumberOfCells=\"%d\"", c.m->n_node, n_elem);
+    ck_assert_ptr_nonnull(strstr(t, piece));
+    /* sizes and finiteness of every array */
+    struct {
+        const char *name;
+        int size;
+    } arrays[] = {{"displacement_m", 3 * c.m->n_node}, {"rotation_rad", 3 * c.m->n_node}, {"seat", c.m->n_node},
+                  {"axial_force_N", n_elem},           {"torque_Nm", n_elem},           {"shear_stress_Pa", n_elem},
+                  {"bending_stress_Pa", n_elem},       {"connectivity", 2 * n_elem},    {"offsets", n_elem},
+                  {"types", n_elem}};
+    for (size_t i = 0; i < sizeof arrays / sizeof *arrays; i++) {
+        int n;
+        double *v = data_array(t, arrays[i].name, &n);
+        ck_assert_msg(n == arrays[i].size, "%s: %d values, expected %d", arrays[i].name, n, arrays[i].size);
+        for (int k = 0; k < n; k++) ck_assert_msg(isfinite(v[k]), "%s[%d] not finite", arrays[i].name, k);
+        if (!strcmp(arrays[i].name, "types"))
+            for (int k = 0; k < n; k++) ck_assert_double_eq(v[k], 3.0);
+        if (!strcmp(arrays[i].name, "connectivity"))
+            for (int k = 0; k < n; k++) ck_assert(v[k] >= 0 && v[k] < c.m->n_node);
+        free(v);
+    }
+    /* the displacement is the solver's; the points are the mesh shifted by z_a */
+    int n;
+    double *disp = data_array(t, "displacement_m", &n);
+    for (int i = 0; i < c.m->n_node; i++)
+        for (int k = 0; k < 3; k++) ck_assert_double_le(fabs(disp[3 * i + k] - c.u[6 * i + k]), 1e-9 * 7e-3);
+    free(disp);
+    free_case(&c);
+}
+END_TEST
+
+/* A closed-coil spring under axial force F: the wire carries the torque
+ * F R cos(alpha) about its own axis (R = D/2, alpha the pitch angle), the
+ * direct shear F cos(alpha) and the bending moment F R sin(alpha).  The FE
+ * wire is the polygon of chords: the chord midpoint sits at R cos(pi/n) from
+ * the axis (n = 24 per coil), so T_FE = F R cos(pi/n) cos(alpha) to the
+ * accuracy of the model.  The seats are bonded, so the resultant in the coil
+ * is not a pure axial force through the axis: the seat's lateral force (4 %
+ * of F) and moment make T vary along each coil (by 8 %).  Checked: every
+ * element's N and T against the statics of the seat load to round-off; the
+ * mean |T| over the active coils (less one coil at each end) within 1 % of
+ * F R cos(alpha) cos(pi/n) and 2.5 % of F D/2; and the shear stress against
+ * 8 F D/(pi d^3) times (1 + 2/(3C)) (docs/nonlinear.md 6). */
+START_TEST(test_axial_torque) {
+    vtk_case c;
+    write_case(&c, 0.0, 0.0);
+    double F = c.pt.c_striking, R = 0.5 * c.s.mean_d;
+    double pitch = (c.s.free_length - c.s.wire_d * (1 + 2 * c.s.n_dead)) / c.s.n_active;
+    double alpha = atan(pitch / (2 * RS_PI * R)), chord = cos(RS_PI / 24);
+    double t_want = F * R * cos(alpha) * chord;
+    int n, ng, nt;
+    double *torque = data_array(c.text, "torque_Nm", &n);
+    double *group = data_array(c.text, "group", &ng);
+    double *tau = data_array(c.text, "shear_stress_Pa", &nt);
+    double sum = 0.0, worst = 0.0, tau_sum = 0.0;
+    int active = 0;
+    for (int e = 0; e < n; e++) {
+        if (group[e] != 0.0) continue;
+        /* skip one coil next to each seat, where the bonded end bends the wire */
+        if (e < 24 * 2 || e >= n - 24 * 2) continue;
+        sum += fabs(torque[e]);
+        tau_sum += tau[e];
+        worst = fmax(worst, fabs(fabs(torque[e]) / t_want - 1.0));
+        active++;
+    }
+    double t_mean = sum / active, tau_mean = tau_sum / active;
+    double C = c.s.mean_d / c.s.wire_d, tau0 = 8 * F * c.s.mean_d / (RS_PI * pow(c.s.wire_d, 3));
+    double kw = rs_spring_wahl(&c.s);
+    printf("axial load F = %.4f N: mean |T| = %.6f N m over %d elements; F D/2 = %.6f; F R cos(a) cos(pi/n) = %.6f "
+           "(mean %+.3f %%, worst element %.2f %%)\n",
+           F, t_mean, active, F * R, t_want, 100 * (t_mean / t_want - 1), 100 * worst);
+    printf("shear stress: mean %.4g MPa = %.4f x 8FD/(pi d^3); 1 + 2/(3C) = %.4f, 1 + 0.5/C = %.4f, Wahl K_w = %.4f\n",
+           tau_mean * 1e-6, tau_mean / tau0, 1 + 2 / (3 * C), 1 + 0.5 / C, kw);
+    /* statics: at omega = 0 the wire between the adjusting seat and a cut
+     * carries the seat's load, so at the midpoint p of an element of
+     * direction e1 the internal force and moment are F_s and M_s - p x F_s
+     * (F_s, M_s the spring's load on the adjusting seat, about the origin
+     * since z_a = 0): N = e1.F_s, T = e1.(M_s - p x F_s).  The writer's
+     * element forces must match to round-off. */
+    int nc, na;
+    double *conn = data_array(c.text, "connectivity", &nc);
+    double *axial = data_array(c.text, "axial_force_N", &na);
+    const rs_end_load *a = &c.pt.adjusting;
+    double err_t = 0.0, err_n = 0.0;
+    for (int e = 0; e < n; e++) {
+        if (group[e] != 0.0) continue;
+        const double *x1 = c.m->node_xyz + 3 * (int)conn[2 * e], *x2 = c.m->node_xyz + 3 * (int)conn[2 * e + 1];
+        double e1[3], p[3], len = 0.0;
+        for (int k = 0; k < 3; k++) {
+            e1[k] = x2[k] - x1[k];
+            p[k] = 0.5 * (x1[k] + x2[k]);
+            len += e1[k] * e1[k];
+        }
+        len = sqrt(len);
+        double pxf[3] = {p[1] * a->force[2] - p[2] * a->force[1], p[2] * a->force[0] - p[0] * a->force[2],
+                         p[0] * a->force[1] - p[1] * a->force[0]};
+        double t_exact = 0.0, n_exact = 0.0;
+        for (int k = 0; k < 3; k++) {
+            t_exact += e1[k] / len * (a->moment[k] - pxf[k]);
+            n_exact += e1[k] / len * a->force[k];
+        }
+        err_t = fmax(err_t, fabs(torque[e] - t_exact));
+        err_n = fmax(err_n, fabs(axial[e] - n_exact));
+    }
+    printf("  statics: max |T - T_statics| = %.3g N m, max |N - N_statics| = %.3g N (F R = %.4f N m)\n", err_t, err_n,
+           F * R);
+    /* round-off of k_e u_e: ||k_e|| |u| eps ~ 1e8 N/m 6e-3 m 1e-16 ~ 1e-10 N */
+    ck_assert_double_le(err_t, 1e-8 * F * R);
+    ck_assert_double_le(err_n, 1e-8 * F);
+    ck_assert_rel(t_mean, t_want, 0.01);
+    printf("  (|T| varies by %.1f %% along the coils: the bonded seats leave a lateral force %.3f N and moment %.4f N m)\n",
+           100 * worst, hypot(a->force[0], a->force[1]), hypot(a->moment[0], a->moment[1]));
+    free(conn);
+    free(axial);
+    ck_assert_rel(t_mean, F * R, 0.025); /* F D/2 itself: cos(alpha) cos(pi/n) = 0.985 */
+    /* tau = 16 T/(pi d^3) + 4 V/(3A) with V = F cos(alpha) */
+    ck_assert_rel(tau_mean / tau0, (1 + 2 / (3 * C)) * cos(alpha) * chord, 0.02);
+    free(torque);
+    free(group);
+    free(tau);
+    free_case(&c);
+}
+END_TEST
+
+START_TEST(test_refuses_nan) {
+    vtk_case c;
+    write_case(&c, 0.0, 0.0);
+    c.u[7] = NAN;
+    rs_diag *d = rs_diag_alloc();
+    char path[600];
+    snprintf(path, sizeof path, "%s/bad.vtu", rs_test_tmpdir());
+    ck_assert_int_eq(rs_vtk_write_helix(path, c.m, c.u, 0.0, 0.0, &c.s, d), RS_ERR_NUMERIC);
+    ck_assert_int_eq(rs_test_exists(path), 0);
+    /* a spring other than the model's is caught */
+    c.u[7] = 0.0;
+    rs_spring other = c.s;
+    other.wire_d = 1.7e-3;
+    ck_assert_int_eq(rs_vtk_write_helix(path, c.m, c.u, 0.0, 0.0, &other, d), RS_ERR_INPUT);
+    rs_diag_free(d);
+    free_case(&c);
+}
+END_TEST
+
+int main(void) {
+    Suite *s = suite_create("vtk");
+    TCase *tc = tcase_create("vtu");
+    tcase_add_test(tc, test_well_formed);
+    tcase_add_test(tc, test_axial_torque);
+    tcase_add_test(tc, test_refuses_nan);
+    suite_add_tcase(s, tc);
+    return rs_test_main(s);
+}
