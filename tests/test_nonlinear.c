@@ -317,6 +317,33 @@ START_TEST(test_elastica) {
 }
 END_TEST
 
+/* Loss of positive definiteness: a cantilever under an axial dead load
+ * stays straight (the Newton path has no imperfection), but past Euler's
+ * P_E = pi^2 EI / (4 L^2) its tangent is indefinite: RS_CRITICAL; below it,
+ * an equilibrium. */
+static int euler_point(double load_factor) {
+    rs_spring s = steel_wire(1e-3);
+    rs_model *m = cantilever(&s, 1.0, 16);
+    rs_section sec;
+    rs_section_circle(s.wire_d, s.youngs, s.poisson, s.density, &sec);
+    double pe = RS_PI * RS_PI * sec.youngs * sec.inertia / 4.0;
+    double *f = calloc((size_t)m->n_dof, sizeof *f);
+    f[6 * 16] = -load_factor * pe; /* compressive, along the beam */
+    rs_diag *d = rs_diag_alloc();
+    rs_model_point pt;
+    ck_assert_int_eq(rs_model_solve_nonlinear(m, &s, NULL, 0.0, 0.0, f, NULL, &pt, d), RS_OK);
+    rs_diag_free(d);
+    free(f);
+    rs_model_free(m);
+    return pt.status;
+}
+
+START_TEST(test_euler_buckling) {
+    ck_assert_int_eq(euler_point(0.95), RS_OK);
+    ck_assert_int_eq(euler_point(1.05), RS_CRITICAL);
+}
+END_TEST
+
 /* ---- the helix ------------------------------------------------------------- */
 static rs_model *build(const rs_spring *s, int per_coil) {
     rs_diag *d = rs_diag_alloc();
@@ -430,6 +457,26 @@ START_TEST(test_quadratic) {
 }
 END_TEST
 
+/* Past the linear model's critical speed the nonlinear path goes on (the
+ * stretched wire stiffens), but the turns near the striking seat run into
+ * each other: no contact is modelled, so the point is refused. */
+START_TEST(test_coil_contact_refused) {
+    rs_spring s = inner_spring();
+    rs_model *m = build(&s, 24);
+    double omega = 3500.0, z_a = 0.0; /* linear critical speed: 2921 rad/s */
+    rs_model_point lin, nl;
+    rs_diag *d = rs_diag_alloc();
+    ck_assert_int_eq(rs_model_sweep(m, 1, &omega, 1, &z_a, &lin, NULL, NULL, d), RS_OK);
+    ck_assert_int_eq(lin.status, RS_CRITICAL);
+    ck_assert_int_eq(rs_model_solve_nonlinear(m, &s, NULL, omega, z_a, NULL, NULL, &nl, d), RS_OK);
+    ck_assert_int_eq(nl.status, RS_ERR_PHYSICS);
+    ck_assert_int_ge(d->n_warnings, 1);
+    ck_assert_ptr_nonnull(strstr(d->text[d->n - 1], "pass through each other"));
+    rs_diag_free(d);
+    rs_model_free(m);
+}
+END_TEST
+
 int main(void) {
     Suite *s = suite_create("nonlinear");
     TCase *tc = tcase_create("element");
@@ -438,12 +485,14 @@ int main(void) {
     suite_add_tcase(s, tc);
     tc = tcase_create("cantilever");
     tcase_add_test(tc, test_elastica);
+    tcase_add_test(tc, test_euler_buckling);
     suite_add_tcase(s, tc);
     tc = tcase_create("helix");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_linear_limit);
     tcase_add_test(tc, test_conservation);
     tcase_add_test(tc, test_quadratic);
+    tcase_add_test(tc, test_coil_contact_refused);
     suite_add_tcase(s, tc);
     return rs_test_main(s);
 }

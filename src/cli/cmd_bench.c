@@ -157,8 +157,6 @@ static int bench_sweep(int per_coil, int repeats, int *n_dof, double *best, doub
 }
 
 /* Declared here until cli.h lists it with the other commands. */
-int rs_cmd_bench(int argc, char **argv, rs_diag *d);
-
 int rs_cmd_bench(int argc, char **argv, rs_diag *d)
 {
     int max_dofs = 1100000, quick = 0;

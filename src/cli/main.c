@@ -1,5 +1,6 @@
 /* main.c: rotspring command line: dispatch, diagnostics, exit codes (the only place that exits) */
 /* SPDX-License-Identifier: MIT */
+#include <malloc.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -32,6 +33,8 @@ static const char usage_text[] =
     "                 trip speed against any numeric setting (e.g. spindle.acceleration)\n"
     "  adjust CASE [--target SPEED] [--csv FILE] [--plot FILE]\n"
     "                 trip speed against the adjusting-bushing setting (turns)\n"
+    "  bench [--max-dofs N] [--quick]\n"
+    "                 timings and memory of the helix solver, 2,000 to 1,000,000 dofs\n"
     "  help           this text\n"
     "  version        the version\n"
     "\n"
@@ -88,6 +91,11 @@ static void on_signal(int sig)
 
 int main(int argc, char **argv)
 {
+    /* CHOLMOD allocates and frees its workspaces at every factorisation; keep
+     * freed memory in the process instead of returning it to the kernel each
+     * time (page faults were half the time of a Figure-11 sweep). */
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
     signal(SIGHUP, on_signal);
@@ -113,6 +121,8 @@ int main(int argc, char **argv)
         status = rs_cmd_info(argc - 1, argv + 1, d);
     } else if (!strcmp(cmd, "curve")) {
         status = rs_cmd_curve(argc - 1, argv + 1, d);
+    } else if (!strcmp(cmd, "bench")) {
+        status = rs_cmd_bench(argc - 1, argv + 1, d);
     } else if (!strcmp(cmd, "mesh")) {
         status = rs_cmd_mesh(argc - 1, argv + 1, d);
     } else if (!strcmp(cmd, "trip")) {

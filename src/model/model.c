@@ -65,42 +65,6 @@ void rs_model_set_precompression(rs_model *m, double l)
     m->installed_length = m->free_length - l;
 }
 
-/* Seat loads and axial compressive forces from the reactions of one load
- * case.  r is what the supports apply to the spring; the spring applies -r to
- * the seats.  Moments are taken about each seat's centre (0, 0, z_seat). */
-static void collect_end_loads(const rs_model *m, const double *r, double z_a, rs_model_point *pt)
-{
-    memset(&pt->adjusting, 0, sizeof pt->adjusting);
-    memset(&pt->striking, 0, sizeof pt->striking);
-    int dpn = m->dof_per_node;
-    double seat_z[2] = {z_a, z_a + m->installed_length};
-    for (int k = 0; k < m->n_fixed; k++) {
-        int dof = m->fixed[k];
-        int node = dof / dpn;
-        int comp = dpn == 1 ? 2 : dof % dpn; /* 1D models carry u_z only */
-        rs_end_load *e = m->fixed_end[k] == RS_END_ADJUSTING ? &pt->adjusting : &pt->striking;
-        double load = -r[k];
-        if (comp < 3) {
-            e->force[comp] += load;
-            /* arm from the seat centre to the node, in the installed state */
-            double arm[3] = {m->node_xyz[3 * node], m->node_xyz[3 * node + 1], 0.0};
-            arm[2] = (m->fixed_end[k] == RS_END_ADJUSTING ? m->node_xyz[3 * node + 2]
-                                                           : m->node_xyz[3 * node + 2] - m->free_length +
-                                                                 m->installed_length) +
-                     z_a - seat_z[m->fixed_end[k]];
-            double fv[3] = {0, 0, 0};
-            fv[comp] = load;
-            e->moment[0] += arm[1] * fv[2] - arm[2] * fv[1];
-            e->moment[1] += arm[2] * fv[0] - arm[0] * fv[2];
-            e->moment[2] += arm[0] * fv[1] - arm[1] * fv[0];
-        } else {
-            e->moment[comp - 3] += load;
-        }
-    }
-    pt->c_adjusting = -pt->adjusting.force[2]; /* spring pushes the lower seat toward -z */
-    pt->c_striking = pt->striking.force[2];
-}
-
 int rs_model_sweep(const rs_model *m, int n_speed, const double *omega, int n_offset,
                    const double *z_a, rs_model_point *out, rs_progress_fn progress, void *ctx,
                    rs_diag *d)
@@ -108,17 +72,30 @@ int rs_model_sweep(const rs_model *m, int n_speed, const double *omega, int n_of
     rs_solver *s = rs_solver_alloc(m->K, m->G, m->fixed, m->n_fixed, d);
     if (!s) return RS_ERR_NOMEM;
     int status = rs_solver_analyze(s);
-    size_t n = (size_t)m->n_dof, nrhs = (size_t)n_offset;
-    double *x0 = malloc(n * nrhs * sizeof *x0);
+    size_t n = (size_t)m->n_dof, nrhs = (size_t)n_offset, nfix = (size_t)m->n_fixed;
+    double *gx0 = malloc(n * nrhs * sizeof *gx0); /* G x0 per offset: the load without omega^2 */
     double *f = malloc(n * nrhs * sizeof *f);
     double *u = malloc(n * nrhs * sizeof *u);
-    double *gx = malloc(n * sizeof *gx);
-    double *ufix = malloc(((size_t)m->n_fixed + 1) * nrhs * sizeof *ufix);
-    double *r = malloc(((size_t)m->n_fixed + 1) * nrhs * sizeof *r);
-    if (!x0 || !f || !u || !gx || !ufix || !r) status = RS_ERR_NOMEM;
+    double *x0 = malloc(n * sizeof *x0);
+    double *ge = malloc(3 * n * sizeof *ge);      /* G e_c: u . G e_c is the c-sum of G u */
+    double *ufix = malloc((nfix + 1) * nrhs * sizeof *ufix);
+    double *r = malloc((nfix + 1) * nrhs * sizeof *r);
+    double (*cf0)[3] = calloc(nrhs, sizeof *cf0); /* per offset: c-sums of G x0 */
+    if (!gx0 || !f || !u || !x0 || !ge || !ufix || !r || !cf0) status = RS_ERR_NOMEM;
+    int dpn = m->dof_per_node;
+    /* the loads are the same at every speed but for omega^2: form them once */
     for (size_t j = 0; status == RS_OK && j < nrhs; j++) {
-        for (size_t i = 0; i < n; i++) x0[j * n + i] = m->pos[i] + z_a[j] * m->shift[i];
-        for (int k = 0; k < m->n_fixed; k++) ufix[j * (size_t)m->n_fixed + (size_t)k] = m->fixed_u[k];
+        for (size_t i = 0; i < n; i++) x0[i] = m->pos[i] + z_a[j] * m->shift[i];
+        rs_triplet_mult(m->G, x0, gx0 + j * n);
+        for (size_t i = 0; i < n; i++) {
+            int comp = dpn == 1 ? 2 : (int)(i % (size_t)dpn);
+            if (comp < 3) cf0[j][comp] += gx0[j * n + i];
+        }
+        for (size_t k = 0; k < nfix; k++) ufix[j * nfix + k] = m->fixed_u[k];
+    }
+    for (int c = 0; status == RS_OK && c < 3; c++) {
+        for (size_t i = 0; i < n; i++) x0[i] = (dpn == 1 ? c == 2 : (int)(i % (size_t)dpn) == c) ? 1.0 : 0.0;
+        rs_triplet_mult(m->G, x0, ge + (size_t)c * n);
     }
     for (int is = 0; status == RS_OK && is < n_speed; is++) {
         double w = omega[is], w2 = w * w;
@@ -142,32 +119,29 @@ int rs_model_sweep(const rs_model *m, int n_speed, const double *omega, int n_of
             status = fs;
             break;
         }
-        for (size_t j = 0; j < nrhs; j++) {
-            rs_triplet_mult(m->G, x0 + j * n, gx);
-            for (size_t i = 0; i < n; i++) f[j * n + i] = w2 * gx[i];
-        }
+        for (size_t k = 0; k < n * nrhs; k++) f[k] = w2 * gx0[k];
         status = rs_solver_solve(s, n_offset, f, ufix, u, r);
         for (size_t j = 0; status == RS_OK && j < nrhs; j++) {
             rs_model_point *pt = &row[j];
             pt->status = RS_OK;
-            collect_end_loads(m, r + j * (size_t)m->n_fixed, z_a[j], pt);
-            /* centrifugal load on the deformed spring: omega^2 G (x0 + u) */
-            for (size_t i = 0; i < n; i++) x0[j * n + i] += u[j * n + i];
-            rs_triplet_mult(m->G, x0 + j * n, gx);
-            for (size_t i = 0; i < n; i++) {
-                x0[j * n + i] -= u[j * n + i];
-                int comp = m->dof_per_node == 1 ? 2 : (int)(i % (size_t)m->dof_per_node);
-                if (comp < 3) pt->centrifugal[comp] += w2 * gx[i];
+            rs_model_seat_loads(m, r + j * nfix, z_a[j], pt);
+            /* centrifugal load on the deformed spring, summed per axis: omega^2 e_c' G (x0 + u) */
+            for (int c = 0; c < 3; c++) {
+                double gu = 0.0;
+                for (size_t i = 0; i < n; i++) gu += ge[(size_t)c * n + i] * u[j * n + i];
+                pt->centrifugal[c] = w2 * (cf0[j][c] + gu);
             }
         }
         if (progress) progress(ctx, is + 1, n_speed);
     }
-    free(x0);
+    free(gx0);
     free(f);
     free(u);
-    free(gx);
+    free(x0);
+    free(ge);
     free(ufix);
     free(r);
+    free(cf0);
     rs_solver_free(s);
     return status;
 }

@@ -372,6 +372,9 @@ typedef struct nl_work {
     double *fint, *fext, *res, *du, *dfix, *xp, *rhs;
     double *rprev;    /* n_fixed: reactions of the previous iterate */
     double lref;      /* model size [m] */
+    double wire_d;    /* [m] */
+    int n_pair;       /* node pairs one turn apart along the wire, for the coil-contact check */
+    int *pair;        /* n_pair x 2 */
     rs_triplet *kt;   /* tangent, full element blocks */
     rs_solver *solver;
     int iterations;   /* total Newton iterations */
@@ -385,6 +388,7 @@ static void nl_free(nl_work *w)
 {
     if (!w) return;
     free(w->elem);
+    free(w->pair);
     free(w->t0);
     free(w->ut);
     free(w->rot);
@@ -622,6 +626,36 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
         }
     w->lref = sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    /* coil contact is not modelled: pairs of nodes one turn apart (the wire
+     * is a chain i, i+1 about the z axis) whose axial gap is checked */
+    w->wire_d = s->wire_d;
+    int chain = w->n_elem == m->n_node - 1;
+    for (int e = 0; chain && e < w->n_elem; e++) chain = w->elem[2 * e] == e && w->elem[2 * e + 1] == e + 1;
+    if (chain) {
+        double *ang = malloc(nn * sizeof *ang);
+        w->pair = malloc(2 * nn * sizeof *w->pair);
+        if (!ang || !w->pair) {
+            free(ang);
+            rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear solver");
+            nl_free(w);
+            return NULL;
+        }
+        ang[0] = 0.0;
+        for (size_t i = 1; i < nn; i++) {
+            const double *x0 = m->node_xyz + 3 * (i - 1), *x1 = m->node_xyz + 3 * i;
+            ang[i] = ang[i - 1] + atan2(x0[0] * x1[1] - x0[1] * x1[0], x0[0] * x1[0] + x0[1] * x1[1]);
+        }
+        size_t j = 0;
+        for (size_t i = 0; i < nn; i++) {
+            if (j < i) j = i;
+            while (j < nn && fabs(ang[j] - ang[i]) < 2.0 * RS_PI - 1e-9) j++;
+            if (j >= nn) break;
+            w->pair[2 * w->n_pair] = (int)i;
+            w->pair[2 * w->n_pair + 1] = (int)j;
+            w->n_pair++;
+        }
+        free(ang);
+    }
     /* the tangent at the reference state is the linear K (N12); its full
      * element blocks fix the pattern of every later tangent */
     nl_reset(w);
@@ -672,6 +706,22 @@ static int nl_march(nl_work *w, int stage, double p0, double p1, double z_a, con
     return RS_OK;
 }
 
+/* Smallest axial gap between turns less the wire diameter, relative to d:
+ * below -0.05 the coils would pass through each other (no contact model). */
+static double nl_coil_gap(const nl_work *w)
+{
+    const rs_model *m = w->m;
+    double worst = HUGE_VAL;
+    for (int k = 0; k < w->n_pair; k++) {
+        int i = w->pair[2 * k], j = w->pair[2 * k + 1];
+        double dz = m->node_xyz[3 * j + 2] + w->ut[3 * j + 2] - m->node_xyz[3 * i + 2] - w->ut[3 * i + 2];
+        worst = fmin(worst, fabs(dz) / w->wire_d - 1.0);
+    }
+    return worst;
+}
+
+#define NL_COIL_CLASH -0.05
+
 /* The point result from the last converged residual evaluation. */
 static void nl_point(const nl_work *w, double omega, double z_a, rs_model_point *pt, double *r)
 {
@@ -701,6 +751,14 @@ static int mark_point(nl_work *w, int st, double omega, double z_a, rs_model_poi
     pt->omega = omega;
     pt->z_a = z_a;
     pt->failed_dof = -1;
+    if (st == RS_ERR_PHYSICS) {
+        pt->status = RS_ERR_PHYSICS;
+        rs_diag_warning(w->d, NULL, 0, NULL,
+                        "nonlinear solution at %.6g rad/s, z_a = %.6g mm: the coils would pass through each other "
+                        "(gap %.0f %% of d below contact; coil contact is not modelled): no result",
+                        omega, z_a * 1e3, -100.0 * nl_coil_gap(w));
+        return RS_OK;
+    }
     if (st == RS_CRITICAL) {
         pt->status = RS_CRITICAL;
         pt->failed_dof = rs_solver_failed_dof(w->solver);
@@ -722,10 +780,11 @@ int rs_model_solve_nonlinear(const rs_model *m, const rs_spring *s, const rs_nl_
     int st = r ? RS_OK : RS_ERR_NOMEM;
     if (st == RS_OK) st = nl_march(w, 1, 0.0, 1.0, z_a, f_dead, omega == 0.0);
     if (st == RS_OK && omega != 0.0) st = nl_march(w, 2, 0.0, omega, z_a, f_dead, 1);
+    if (st == RS_OK && nl_coil_gap(w) < NL_COIL_CLASH) st = RS_ERR_PHYSICS;
     if (st == RS_OK) {
         nl_point(w, omega, z_a, pt, r);
         if (u) nl_displacement(w, u);
-    } else if (st == RS_CRITICAL || st == RS_ERR_NUMERIC) {
+    } else if (st == RS_CRITICAL || st == RS_ERR_NUMERIC || st == RS_ERR_PHYSICS) {
         st = mark_point(w, st, omega, z_a, pt);
         if (u)
             for (int k = 0; k < m->n_dof; k++) u[k] = NAN;
@@ -793,6 +852,7 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
             if (ps == RS_OK) {
                 ps = omega[i] == w_prev ? nl_march(w, 2, w_prev, w_prev, z_a[j], NULL, 1)
                                         : nl_march(w, 2, w_prev, omega[i], z_a[j], NULL, 1);
+                if (ps == RS_OK && nl_coil_gap(w) < NL_COIL_CLASH) ps = RS_ERR_PHYSICS;
                 if (ps == RS_ERR_NOMEM) {
                     st = ps;
                     break;

@@ -9,9 +9,9 @@
 
 void rs_model_seat_loads(const rs_model *m, const double *r, double z_a, rs_model_point *pt)
 {
-    /* the same bookkeeping as rs_model_sweep (model.c): the spring applies
-     * -r to the seats; moments about each seat centre (0, 0, z_seat) with the
-     * node at its installed position (reference, striking end moved by -l) */
+    /* the spring applies -r to the seats; moments about each seat centre
+     * (0, 0, z_seat) with the node at its installed position (reference,
+     * striking end moved by -l) */
     memset(&pt->adjusting, 0, sizeof pt->adjusting);
     memset(&pt->striking, 0, sizeof pt->striking);
     int dpn = m->dof_per_node;

@@ -174,17 +174,19 @@ void rs_nl_options_default(rs_nl_options *o);
  * refactorised every iteration.  u (n_dof, may be NULL): translations [m]
  * and the rotation vector of each node [rad].  opt may be NULL (defaults).
  * Returns RS_OK with pt->status RS_OK, RS_CRITICAL (the tangent lost
- * positive definiteness on the way or at the end: no stable equilibrium) or
- * RS_ERR_NUMERIC (Newton failed after max_cuts step cuts; warning in d);
+ * positive definiteness on the way or at the end: no stable equilibrium),
+ * RS_ERR_PHYSICS (the equilibrium found has turns passing through each
+ * other by more than 5 % of d: coil contact is not modelled; warning in d)
+ * or RS_ERR_NUMERIC (Newton failed after max_cuts step cuts; warning in d);
  * RS_ERR_INPUT / RS_ERR_NOMEM (message in d). */
 int rs_model_solve_nonlinear(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, double omega,
                              double z_a, const double *f_dead, double *u, rs_model_point *pt, rs_diag *d);
 
 /* The nonlinear counterpart of rs_model_sweep (same out layout and fields):
  * the precompression once, then for each offset the speeds in increasing
- * order, each continued from the last.  A point that is RS_CRITICAL (or
- * RS_ERR_NUMERIC, with a warning) ends that offset: the faster speeds get
- * the same status.  Returns RS_OK or a failure. */
+ * order, each continued from the last.  A point that is RS_CRITICAL,
+ * RS_ERR_PHYSICS or RS_ERR_NUMERIC (both with a warning) ends that offset:
+ * the faster speeds get the same status.  Returns RS_OK or a failure. */
 int rs_model_sweep_nonlinear(const rs_model *m, const rs_spring *s, int n_speed, const double *omega, int n_offset,
                              const double *z_a, rs_model_point *out, rs_diag *d);
 /* The same with options (opt may be NULL). */

@@ -24,6 +24,16 @@ struct rs_solver {
     double omega;                    /* speed of the current factorisation [rad/s] */
     int factorised;
     int failed_dof;
+    /* rows of the constrained dofs, n_fixed x n (both triangles): the
+     * coupling A_fc u_c and the reactions without a full product */
+    cholmod_sparse *k_c, *g_c;
+    /* workspaces kept between solves, w_cols columns */
+    int w_cols;
+    cholmod_dense *w_uc, *w_y, *w_b, *w_r, *w_u, *w_x, *w_sy, *w_se;
 };
+
+/* Rows of the fixed dofs of the symmetric matrix t (upper triplets):
+ * n_fixed x n, unsymmetric (solver.c). */
+cholmod_sparse *rs_solve_fixed_rows(const rs_solver *s, const rs_triplet *t);
 
 #endif /* RS_SOLVE_IMPL_H */

@@ -43,6 +43,36 @@ static cholmod_sparse *to_sparse(const rs_triplet *t, const int *free_of, int n,
     return s;
 }
 
+cholmod_sparse *rs_solve_fixed_rows(const rs_solver *s, const rs_triplet *t)
+{
+    cholmod_common *c = (cholmod_common *)&s->c;
+    size_t nz = 0;
+    for (size_t k = 0; k < t->nnz; k++)
+        nz += (s->free_of[t->row[k]] < 0) + (t->row[k] != t->col[k] && s->free_of[t->col[k]] < 0);
+    cholmod_triplet *tr = cholmod_allocate_triplet((size_t)s->n_fixed, (size_t)s->n, nz ? nz : 1, 0, CHOLMOD_REAL, c);
+    if (!tr) return NULL;
+    int *fpos = malloc((size_t)s->n * sizeof *fpos);
+    if (!fpos) {
+        cholmod_free_triplet(&tr, c);
+        return NULL;
+    }
+    for (int i = 0; i < s->n; i++) fpos[i] = -1;
+    for (int k = 0; k < s->n_fixed; k++) fpos[s->fixed[k]] = k;
+    int *ti = tr->i, *tj = tr->j;
+    double *tx = tr->x;
+    size_t m = 0;
+    for (size_t k = 0; k < t->nnz; k++) {
+        int i = t->row[k], j = t->col[k];
+        if (fpos[i] >= 0) ti[m] = fpos[i], tj[m] = j, tx[m++] = t->val[k];
+        if (i != j && fpos[j] >= 0) ti[m] = fpos[j], tj[m] = i, tx[m++] = t->val[k];
+    }
+    tr->nnz = m;
+    free(fpos);
+    cholmod_sparse *a = cholmod_triplet_to_sparse(tr, m, c);
+    cholmod_free_triplet(&tr, c);
+    return a;
+}
+
 /* Values of s scattered onto the (sorted, superset) pattern of a. */
 static int scatter_values(const cholmod_sparse *s, const cholmod_sparse *a, double *out)
 {
@@ -122,7 +152,9 @@ rs_solver *rs_solver_alloc(const rs_triplet *K, const rs_triplet *G, const int *
     }
     cholmod_free_sparse(&kff, &s->c);
     cholmod_free_sparse(&gff, &s->c);
-    if (!s->k_full || !s->g_full || !s->a || !s->kx || !s->gx) goto nomem;
+    s->k_c = rs_solve_fixed_rows(s, K);
+    s->g_c = rs_solve_fixed_rows(s, G);
+    if (!s->k_full || !s->g_full || !s->a || !s->kx || !s->gx || !s->k_c || !s->g_c) goto nomem;
     return s;
 nomem:
     rs_diag_error(d, NULL, 0, NULL, "out of memory assembling the sparse system (%d dofs)", K->n);
@@ -167,72 +199,71 @@ int rs_solver_factorize(rs_solver *s, double omega)
     return RS_OK;
 }
 
-/* y = (K - omega^2 G) x over all dofs, for nrhs columns. */
-static int apply_full(rs_solver *s, int nrhs, const double *x, double *y)
+/* Dense workspaces for nrhs columns, kept between calls. */
+static int reserve(rs_solver *s, int nrhs)
 {
-    cholmod_dense *X = cholmod_allocate_dense((size_t)s->n, (size_t)nrhs, (size_t)s->n, CHOLMOD_REAL, &s->c);
-    cholmod_dense *Y = cholmod_allocate_dense((size_t)s->n, (size_t)nrhs, (size_t)s->n, CHOLMOD_REAL, &s->c);
-    if (!X || !Y) {
-        cholmod_free_dense(&X, &s->c);
-        cholmod_free_dense(&Y, &s->c);
-        return RS_ERR_NOMEM;
+    if (s->w_cols >= nrhs) return RS_OK;
+    cholmod_dense **w[6] = {&s->w_uc, &s->w_y, &s->w_b, &s->w_r, &s->w_u, NULL};
+    size_t rows[5] = {(size_t)s->n_fixed, (size_t)s->n, (size_t)s->n_free, (size_t)s->n_fixed, (size_t)s->n};
+    for (int k = 0; w[k]; k++) {
+        cholmod_free_dense(w[k], &s->c);
+        *w[k] = cholmod_allocate_dense(rows[k] ? rows[k] : 1, (size_t)nrhs, rows[k] ? rows[k] : 1, CHOLMOD_REAL, &s->c);
+        if (!*w[k]) return RS_ERR_NOMEM;
     }
-    memcpy(X->x, x, (size_t)s->n * (size_t)nrhs * sizeof(double));
-    double one[2] = {1, 0}, zero[2] = {0, 0}, minus_w2[2] = {-s->omega * s->omega, 0};
-    cholmod_sdmult(s->k_full, 0, one, zero, X, Y, &s->c);
-    cholmod_sdmult(s->g_full, 0, minus_w2, one, X, Y, &s->c);
-    memcpy(y, Y->x, (size_t)s->n * (size_t)nrhs * sizeof(double));
-    cholmod_free_dense(&X, &s->c);
-    cholmod_free_dense(&Y, &s->c);
+    s->w_cols = nrhs;
     return RS_OK;
 }
+
+static void set_cols(cholmod_dense *x, int nrhs) { x->ncol = (size_t)nrhs; }
 
 int rs_solver_solve(rs_solver *s, int nrhs, const double *f, const double *u_fixed, double *u, double *r)
 {
     if (!s->factorised) return RS_ERR_NUMERIC;
-    size_t n = (size_t)s->n, nf = (size_t)s->n_free;
-    double *y = malloc(n * (size_t)nrhs * sizeof *y);
-    cholmod_dense *B = cholmod_allocate_dense(nf, (size_t)nrhs, nf, CHOLMOD_REAL, &s->c);
-    if (!y || !B) {
-        free(y);
-        cholmod_free_dense(&B, &s->c);
-        return RS_ERR_NOMEM;
-    }
-    /* u = prescribed values on fixed dofs, zero elsewhere; b = f_f - A_fc u_c */
-    memset(u, 0, n * (size_t)nrhs * sizeof *u);
+    if (reserve(s, nrhs) != RS_OK) return RS_ERR_NOMEM;
+    size_t n = (size_t)s->n, nf = (size_t)s->n_free, nc = (size_t)s->n_fixed;
+    cholmod_dense *uc = s->w_uc, *y = s->w_y, *b = s->w_b;
+    set_cols(uc, nrhs);
+    set_cols(y, nrhs);
+    set_cols(b, nrhs);
+    double one[2] = {1, 0}, zero[2] = {0, 0}, minus_w2[2] = {-s->omega * s->omega, 0};
+    /* b = f_f - A_fc u_c, A_fc u_c from the fixed rows (A symmetric) */
+    if (nc) memcpy(uc->x, u_fixed, nc * (size_t)nrhs * sizeof(double));
+    cholmod_sdmult(s->k_c, 1, one, zero, uc, y, &s->c);
+    cholmod_sdmult(s->g_c, 1, minus_w2, one, uc, y, &s->c);
+    const double *yx = y->x;
+    double *bx = b->x;
     for (int col = 0; col < nrhs; col++)
-        for (int k = 0; k < s->n_fixed; k++) u[col * n + (size_t)s->fixed[k]] = u_fixed[col * s->n_fixed + k];
-    int status = apply_full(s, nrhs, u, y);
-    double *bx = B->x;
-    for (int col = 0; status == RS_OK && col < nrhs; col++)
         for (size_t i = 0; i < nf; i++) {
             size_t g = (size_t)s->global_of[i];
-            bx[col * nf + i] = f[col * n + g] - y[col * n + g];
+            bx[col * nf + i] = f[col * n + g] - yx[col * n + g];
         }
-    cholmod_dense *X = status == RS_OK ? cholmod_solve(CHOLMOD_A, s->l, B, &s->c) : NULL;
-    if (!X && status == RS_OK) status = RS_ERR_NUMERIC;
-    if (X) {
-        const double *xx = X->x;
-        for (int col = 0; col < nrhs; col++)
+    int status = RS_OK;
+    if (!cholmod_solve2(CHOLMOD_A, s->l, b, NULL, &s->w_x, NULL, &s->w_sy, &s->w_se, &s->c)) status = RS_ERR_NUMERIC;
+    if (status == RS_OK) {
+        const double *xx = s->w_x->x;
+        for (int col = 0; col < nrhs; col++) {
+            for (size_t k = 0; k < nc; k++) u[col * n + (size_t)s->fixed[k]] = u_fixed[col * nc + k];
             for (size_t i = 0; i < nf; i++) {
                 double v = xx[col * nf + i];
                 if (!isfinite(v)) status = RS_ERR_NUMERIC;
                 u[col * n + (size_t)s->global_of[i]] = v;
             }
+        }
     }
-    if (status == RS_OK && r) {
-        status = apply_full(s, nrhs, u, y);
-        for (int col = 0; status == RS_OK && col < nrhs; col++)
-            for (int k = 0; k < s->n_fixed; k++) {
-                size_t g = (size_t)s->fixed[k];
-                r[col * s->n_fixed + k] = y[col * n + g] - f[col * n + g];
-            }
+    if (status == RS_OK && r && nc) {
+        /* reactions (K - omega^2 G) u - f on the fixed rows only */
+        cholmod_dense *uu = s->w_u, *rr = s->w_r;
+        set_cols(uu, nrhs);
+        set_cols(rr, nrhs);
+        memcpy(uu->x, u, n * (size_t)nrhs * sizeof(double));
+        cholmod_sdmult(s->k_c, 0, one, zero, uu, rr, &s->c);
+        cholmod_sdmult(s->g_c, 0, minus_w2, one, uu, rr, &s->c);
+        const double *rx = rr->x;
+        for (int col = 0; col < nrhs; col++)
+            for (size_t k = 0; k < nc; k++) r[col * nc + k] = rx[col * nc + k] - f[col * n + (size_t)s->fixed[k]];
     }
     if (status == RS_ERR_NUMERIC)
         rs_diag_error(s->diag, NULL, 0, NULL, "sparse solve failed or gave a non-finite result");
-    cholmod_free_dense(&X, &s->c);
-    cholmod_free_dense(&B, &s->c);
-    free(y);
     return status;
 }
 
@@ -256,6 +287,10 @@ void rs_solver_free(rs_solver *s)
         cholmod_free_sparse(&s->a, &s->c);
         cholmod_free_sparse(&s->k_full, &s->c);
         cholmod_free_sparse(&s->g_full, &s->c);
+        cholmod_free_sparse(&s->k_c, &s->c);
+        cholmod_free_sparse(&s->g_c, &s->c);
+        cholmod_dense **w[8] = {&s->w_uc, &s->w_y, &s->w_b, &s->w_r, &s->w_u, &s->w_x, &s->w_sy, &s->w_se};
+        for (int k = 0; k < 8; k++) cholmod_free_dense(w[k], &s->c);
         cholmod_finish(&s->c);
     }
     free(s->kx);

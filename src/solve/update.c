@@ -77,10 +77,14 @@ int rs_solver_set_stiffness(rs_solver *s, const rs_triplet *K)
         status = RS_ERR_NUMERIC;
     }
     cholmod_free_sparse(&kff, &s->c);
+    cholmod_sparse *kc = status == RS_OK ? rs_solve_fixed_rows(s, K) : NULL;
+    if (status == RS_OK && !kc) status = RS_ERR_NOMEM;
     if (status == RS_OK) {
         memcpy(s->kx, kx, nnz * sizeof *kx);
         cholmod_free_sparse(&s->k_full, &s->c);
         s->k_full = full;
+        cholmod_free_sparse(&s->k_c, &s->c);
+        s->k_c = kc;
     } else {
         cholmod_free_sparse(&full, &s->c);
         if (status == RS_ERR_NOMEM) rs_diag_error(s->diag, NULL, 0, NULL, "out of memory updating the stiffness");
