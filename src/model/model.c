@@ -33,7 +33,7 @@ rs_model *rs_model_alloc(rs_model_kind kind, int n_node, int dof_per_node, int n
     m->fixed_u = calloc(nf, sizeof(double));
     m->fixed_end = calloc(nf, sizeof(int));
     m->K = rs_triplet_alloc(m->n_dof, cap);
-    m->G = rs_triplet_alloc(m->n_dof, cap);
+    m->G = rs_triplet_alloc(m->n_dof, cap / 12 + 16); /* G is much sparser than K; it grows if needed */
     if (!m->node_xyz || !m->pos || !m->shift || !m->fixed || !m->fixed_u || !m->fixed_end || !m->K ||
         !m->G) {
         rs_model_free(m);

@@ -17,7 +17,6 @@ struct rs_solver {
     int *global_of;    /* n_free: global dof of a free index */
     cholmod_common c;
     int started;       /* cholmod_start called */
-    cholmod_sparse *k_full, *g_full; /* symmetric, upper, all dofs */
     cholmod_sparse *a;               /* K_ff - omega^2 G_ff, upper */
     double *kx, *gx;                 /* K_ff and G_ff values on a's pattern */
     cholmod_factor *l;
@@ -31,6 +30,13 @@ struct rs_solver {
     int w_cols;
     cholmod_dense *w_uc, *w_y, *w_b, *w_r, *w_u, *w_x, *w_sy, *w_se;
 };
+
+/* Triplets -> CHOLMOD symmetric (upper) sparse matrix; with free_of, only
+ * the entries whose row and column are both free, renumbered. */
+cholmod_sparse *rs_solve_to_sparse(const rs_triplet *t, const int *free_of, int n, cholmod_common *c);
+/* Values of s scattered onto the sorted pattern of a, which must contain s's
+ * pattern: RS_OK, or RS_ERR_NUMERIC when s has an entry outside it. */
+int rs_solve_scatter(const cholmod_sparse *s, const cholmod_sparse *a, double *out);
 
 /* Rows of the fixed dofs of the symmetric matrix t (upper triplets):
  * n_fixed x n, unsymmetric (solver.c). */

@@ -12,7 +12,7 @@
 
 /* Triplets -> CHOLMOD symmetric (upper) sparse matrix, optionally only the
  * entries whose row and column are both free, renumbered. */
-static cholmod_sparse *to_sparse(const rs_triplet *t, const int *free_of, int n, cholmod_common *c)
+cholmod_sparse *rs_solve_to_sparse(const rs_triplet *t, const int *free_of, int n, cholmod_common *c)
 {
     cholmod_triplet *tr = cholmod_allocate_triplet((size_t)n, (size_t)n, t->nnz > 0 ? t->nnz : 1, 1,
                                                    CHOLMOD_REAL, c);
@@ -74,7 +74,7 @@ cholmod_sparse *rs_solve_fixed_rows(const rs_solver *s, const rs_triplet *t)
 }
 
 /* Values of s scattered onto the (sorted, superset) pattern of a. */
-static int scatter_values(const cholmod_sparse *s, const cholmod_sparse *a, double *out)
+int rs_solve_scatter(const cholmod_sparse *s, const cholmod_sparse *a, double *out)
 {
     const int *sp = s->p, *si = s->i, *ap = a->p, *ai = a->i;
     const double *sx = s->x;
@@ -129,10 +129,8 @@ rs_solver *rs_solver_alloc(const rs_triplet *K, const rs_triplet *G, const int *
     s->c.final_ll = 1;       /* LL': loss of positive definiteness is detected */
     s->c.supernodal = CHOLMOD_AUTO;
 
-    s->k_full = to_sparse(K, NULL, s->n, &s->c);
-    s->g_full = to_sparse(G, NULL, s->n, &s->c);
-    cholmod_sparse *kff = to_sparse(K, s->free_of, s->n_free, &s->c);
-    cholmod_sparse *gff = to_sparse(G, s->free_of, s->n_free, &s->c);
+    cholmod_sparse *kff = rs_solve_to_sparse(K, s->free_of, s->n_free, &s->c);
+    cholmod_sparse *gff = rs_solve_to_sparse(G, s->free_of, s->n_free, &s->c);
     if (kff && gff) {
         double one[2] = {1, 0};
         s->a = cholmod_add(kff, gff, one, one, 1, 1, &s->c);
@@ -142,7 +140,7 @@ rs_solver *rs_solver_alloc(const rs_triplet *K, const rs_triplet *G, const int *
         s->kx = malloc(nnz * sizeof *s->kx);
         s->gx = malloc(nnz * sizeof *s->gx);
         if (s->kx && s->gx &&
-            (scatter_values(kff, s->a, s->kx) != RS_OK || scatter_values(gff, s->a, s->gx) != RS_OK)) {
+            (rs_solve_scatter(kff, s->a, s->kx) != RS_OK || rs_solve_scatter(gff, s->a, s->gx) != RS_OK)) {
             cholmod_free_sparse(&kff, &s->c);
             cholmod_free_sparse(&gff, &s->c);
             rs_diag_error(d, NULL, 0, NULL, "internal error: sparse pattern mismatch");
@@ -154,7 +152,7 @@ rs_solver *rs_solver_alloc(const rs_triplet *K, const rs_triplet *G, const int *
     cholmod_free_sparse(&gff, &s->c);
     s->k_c = rs_solve_fixed_rows(s, K);
     s->g_c = rs_solve_fixed_rows(s, G);
-    if (!s->k_full || !s->g_full || !s->a || !s->kx || !s->gx || !s->k_c || !s->g_c) goto nomem;
+    if (!s->a || !s->kx || !s->gx || !s->k_c || !s->g_c) goto nomem;
     return s;
 nomem:
     rs_diag_error(d, NULL, 0, NULL, "out of memory assembling the sparse system (%d dofs)", K->n);
@@ -285,8 +283,6 @@ void rs_solver_free(rs_solver *s)
     if (s->started) {
         cholmod_free_factor(&s->l, &s->c);
         cholmod_free_sparse(&s->a, &s->c);
-        cholmod_free_sparse(&s->k_full, &s->c);
-        cholmod_free_sparse(&s->g_full, &s->c);
         cholmod_free_sparse(&s->k_c, &s->c);
         cholmod_free_sparse(&s->g_c, &s->c);
         cholmod_dense **w[8] = {&s->w_uc, &s->w_y, &s->w_b, &s->w_r, &s->w_u, &s->w_x, &s->w_sy, &s->w_se};
