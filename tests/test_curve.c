@@ -46,7 +46,7 @@ static rs_curve *bar_table(const rs_spring *s, rs_model **mp, int elements, int 
     for (int j = 0; j < ns; j++)
         c->speed[j] = top_fraction * wc * sqrt((double)j / (ns - 1));
     linspace(-17e-3, 10e-3, np, c->z_in);
-    ck_assert_int_eq(rs_curve_generate(m, c, NULL, NULL, d), RS_OK);
+    ck_assert_int_eq(rs_curve_generate(m, NULL, c, NULL, NULL, d), RS_OK);
     *mp = m;
     return c;
 }
@@ -244,11 +244,11 @@ START_TEST(generation_refuses_the_critical_speed) {
     c->speed[2] = wc * (1.0 + 1e-6);
     c->z_in[0] = 0.0;
     c->z_in[1] = 1e-3;
-    ck_assert_int_eq(rs_curve_generate(m, c, NULL, NULL, d), RS_CRITICAL);
+    ck_assert_int_eq(rs_curve_generate(m, NULL, c, NULL, NULL, d), RS_CRITICAL);
     ck_assert_ptr_nonnull(strstr(d->text[d->n - 1], "critical speed"));
     /* bad axes are input errors */
     c->speed[2] = 0.2 * wc;
-    ck_assert_int_eq(rs_curve_generate(m, c, NULL, NULL, d), RS_ERR_INPUT);
+    ck_assert_int_eq(rs_curve_generate(m, NULL, c, NULL, NULL, d), RS_ERR_INPUT);
     ck_assert_ptr_nonnull(strstr(d->text[d->n - 1], "speeds: must increase strictly"));
     rs_curve_free(c);
     rs_model_free(m);

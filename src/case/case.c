@@ -20,7 +20,7 @@ static int read_fe(rs_reader *r, const config_setting_t *root, rs_fe_settings *f
     fe->mass = RS_MASS_CONSISTENT;
     fe->per_coil = RS_MESH_PER_COIL_DEFAULT;
     fe->mesh[0] = '\0';
-    fe->nonlinear = 0;
+    fe->nonlinear = 1; /* helix only: the corotational model is the default */
     const config_setting_t *g = rs_cfg_group(r, root, "", "fe", 0);
     if (!g) return config_setting_get_member(root, "fe") ? RS_ERR_INPUT : RS_OK;
     rs_cfg_check_keys(r, g, "fe", fe_keys);
@@ -31,7 +31,7 @@ static int read_fe(rs_reader *r, const config_setting_t *root, rs_fe_settings *f
     ok &= rs_cfg_string(r, g, "fe", "mass", 0, "consistent", &mass) == RS_OK;
     ok &= rs_cfg_int(r, g, "fe", "per_coil", 0, RS_MESH_PER_COIL_DEFAULT, &fe->per_coil) == RS_OK;
     ok &= rs_cfg_string(r, g, "fe", "mesh", 0, "", &mesh) == RS_OK;
-    ok &= rs_cfg_bool(r, g, "fe", "nonlinear", 0, &fe->nonlinear) == RS_OK;
+    ok &= rs_cfg_bool(r, g, "fe", "nonlinear", 1, &fe->nonlinear) == RS_OK;
     if (!ok) return RS_ERR_INPUT;
     if (strcmp(model, "chain") == 0)
         fe->model = RS_MODEL_CHAIN;

@@ -14,7 +14,7 @@ typedef struct rs_fe_settings {
     rs_mass_kind mass;     /* fe.mass: consistent | lumped (bar only; default consistent) */
     int per_coil;          /* fe.per_coil: helix elements per coil (default 24) */
     char mesh[4096];       /* fe.mesh: helix mesh file, resolved against the case's folder ("" = generate) */
-    int nonlinear;         /* fe.nonlinear: corotational helix (default false) */
+    int nonlinear;         /* fe.nonlinear: corotational helix (default true; 1D models ignore it) */
 } rs_fe_settings;
 
 /* A verify case: one spring, speeds x adjusting-end positions, FE settings. */

@@ -29,6 +29,7 @@ typedef struct {
     const char *max_speed;
     int elements; /* 0: the model's default */
     int n_speed, n_length, n_pos;
+    int linear;   /* --linear: the linear helix instead of the corotational one */
 } curve_args;
 
 static int parse_args(int argc, char **argv, curve_args *a, rs_diag *d) {
@@ -45,7 +46,9 @@ static int parse_args(int argc, char **argv, curve_args *a, rs_diag *d) {
         int takes = 0;
         for (int k = 0; with_value[k]; k++)
             takes |= !strcmp(arg, with_value[k]);
-        if (takes) {
+        if (!strcmp(arg, "--linear")) {
+            a->linear = 1;
+        } else if (takes) {
             const char *val = i + 1 < argc ? argv[i + 1] : NULL;
             if (!val) return rs_cli_usage_error(d, CMD, "%s needs a value", arg);
             i++;
@@ -124,7 +127,8 @@ static rs_model *build_model(const curve_args *a, const rs_spring *s, rs_mesh **
         int per_coil = a->elements ? a->elements : RS_MESH_PER_COIL_DEFAULT;
         *mesh = rs_mesh_helix(s, per_coil, d);
         if (!*mesh) return NULL;
-        snprintf(desc, len, "helix, %d Timoshenko beam elements (%d per coil)", (*mesh)->n_elem, per_coil);
+        snprintf(desc, len, "helix, %d %sTimoshenko beam elements (%d per coil)", (*mesh)->n_elem,
+                 a->linear ? "" : "corotational ", per_coil);
         return rs_model_build_helix(s, *mesh, d);
     }
     int n = a->elements ? a->elements : BAR_ELEMENTS;
@@ -259,16 +263,23 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d) {
     fflush(stdout);
 
     t0 = now();
-    status = rs_curve_generate(m, c, rs_cli_progress, CMD, d);
+    int nonlinear = !strcmp(a.model, "helix") && !a.linear;
+    if (nonlinear) printf("  nonlinear       corotational helix, Newton per point (--linear: the linear helix)\n");
+    status = rs_curve_generate(m, nonlinear ? s : NULL, c, rs_cli_progress, CMD, d);
     double t_gen = now() - t0;
     if (status != RS_OK) goto done;
     status = rs_curve_write(c, a.out, d);
     if (status != RS_OK) goto done;
     double max_diff, max_force;
     compare_closed_form(s, c, &max_diff, &max_force);
-    printf("  FE solves       %d factorisations (%d lengths x %d speeds), %d right-hand sides each; "
-           "critical speed %.3g s, table %.3g s\n",
-           a.n_length * a.n_speed, a.n_length, a.n_speed, a.n_pos, t_crit, t_gen);
+    if (nonlinear)
+        printf("  FE solves       %d Newton solutions (%d lengths x %d speeds x %d positions); "
+               "critical speed %.3g s, table %.3g s\n",
+               a.n_length * a.n_speed * a.n_pos, a.n_length, a.n_speed, a.n_pos, t_crit, t_gen);
+    else
+        printf("  FE solves       %d factorisations (%d lengths x %d speeds), %d right-hand sides each; "
+               "critical speed %.3g s, table %.3g s\n",
+               a.n_length * a.n_speed, a.n_length, a.n_speed, a.n_pos, t_crit, t_gen);
     printf("  FE - closed form  max %.6g N over the table (%.3g %% of the largest force %.6g N)\n", max_diff,
            max_force > 0.0 ? 100.0 * max_diff / max_force : 0.0, max_force);
     printf("Table written to %s (%d rows)\n", a.out, a.n_length * a.n_speed * a.n_pos);

@@ -16,21 +16,31 @@ typedef struct {
     int elements;        /* 0: the case's fe.elements */
     const char *csv;
     const char *plot;
+    const char *vtk;     /* helix deformed shape (.vtu) */
+    const char *vtk_speed, *vtk_offset; /* where: NULL = defaults */
+    int nonlinear;       /* --nonlinear: 1, --linear: 0, neither: -1 (the case's fe.nonlinear) */
 } verify_args;
 
 static int parse_args(int argc, char **argv, verify_args *a, rs_diag *d)
 {
     memset(a, 0, sizeof *a);
+    a->nonlinear = -1;
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
         const char *val = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(arg, "--model") || !strcmp(arg, "--elements") || !strcmp(arg, "--csv") ||
-            !strcmp(arg, "--plot")) {
+        if (!strcmp(arg, "--nonlinear") || !strcmp(arg, "--linear")) {
+            a->nonlinear = !strcmp(arg, "--nonlinear");
+        } else if (!strcmp(arg, "--model") || !strcmp(arg, "--elements") || !strcmp(arg, "--csv") ||
+                   !strcmp(arg, "--plot") || !strcmp(arg, "--vtk") || !strcmp(arg, "--vtk-speed") ||
+                   !strcmp(arg, "--vtk-offset")) {
             if (!val) return rs_cli_usage_error(d, "verify", "%s needs a value", arg);
             i++;
             if (!strcmp(arg, "--model")) a->model = val;
             if (!strcmp(arg, "--csv")) a->csv = val;
             if (!strcmp(arg, "--plot")) a->plot = val;
+            if (!strcmp(arg, "--vtk")) a->vtk = val;
+            if (!strcmp(arg, "--vtk-speed")) a->vtk_speed = val;
+            if (!strcmp(arg, "--vtk-offset")) a->vtk_offset = val;
             if (!strcmp(arg, "--elements") &&
                 rs_cli_parse_int(d, "verify", "--elements", val, 1, 10000000, &a->elements) != RS_OK)
                 return RS_ERR_USAGE;
@@ -49,7 +59,46 @@ static int parse_args(int argc, char **argv, verify_args *a, rs_diag *d)
     if (a->plot && !rs_plot_terminal(a->plot))
         return rs_cli_usage_error(d, "verify", "--plot expects a .png, .svg or .pdf file (got \"%s\")",
                                   a->plot);
+    const char *vtk_ext = a->vtk ? strrchr(a->vtk, '.') : NULL;
+    if (a->vtk && (!vtk_ext || strcmp(vtk_ext, ".vtu")))
+        return rs_cli_usage_error(d, "verify", "--vtk expects a .vtu file (got \"%s\")", a->vtk);
+    if ((a->vtk_speed || a->vtk_offset) && !a->vtk)
+        return rs_cli_usage_error(d, "verify", "--vtk-speed and --vtk-offset go with --vtk FILE.vtu");
     return RS_OK;
+}
+
+/* --vtk: the helix's deformed shape and wire stresses at one speed and offset
+ * (default: the case's highest speed below 0.95 omega_c, its first offset). */
+static int write_vtk(const verify_args *a, const rs_case *c, const rs_model *m, rs_diag *d)
+{
+    double wc = rs_spring_critical_speed(&c->spring), omega = 0.0, z_a = c->offsets[0];
+    for (int i = 0; i < c->n_speeds; i++)
+        if (c->speeds[i] < 0.95 * wc && c->speeds[i] > omega) omega = c->speeds[i];
+    char why[256];
+    if (a->vtk_speed && rs_unit_parse(a->vtk_speed, RS_DIM_ANGULAR_SPEED, &omega, why, sizeof why) != RS_OK)
+        return rs_cli_usage_error(d, "verify", "--vtk-speed: %s (got \"%s\")", why, a->vtk_speed);
+    if (a->vtk_offset && rs_unit_parse(a->vtk_offset, RS_DIM_LENGTH, &z_a, why, sizeof why) != RS_OK)
+        return rs_cli_usage_error(d, "verify", "--vtk-offset: %s (got \"%s\")", why, a->vtk_offset);
+    if (omega < 0 || omega >= wc) {
+        rs_diag_error(d, c->path, 0, "--vtk-speed", "%.6g rpm is at or past the critical speed %.6g rpm",
+                      omega / RS_RPM, wc / RS_RPM);
+        return RS_ERR_PHYSICS;
+    }
+    double *u = calloc((size_t)m->n_dof, sizeof *u);
+    if (!u) return RS_ERR_NOMEM;
+    rs_model_point pt;
+    int status = rs_model_solve_point(m, omega, z_a, u, &pt, d);
+    if (status == RS_OK && pt.status != RS_OK) {
+        rs_diag_error(d, c->path, 0, "--vtk-speed", "no equilibrium of the helix at %.6g rpm (%s)", omega / RS_RPM,
+                      rs_strerror(pt.status));
+        status = RS_ERR_PHYSICS;
+    }
+    if (status == RS_OK) status = rs_vtk_write_helix(a->vtk, m, u, omega, z_a, &c->spring, d);
+    if (status == RS_OK)
+        printf("Deformed helix at %.6g rpm, z_a = %.6g mm (linear model) written to %s\n", omega / RS_RPM,
+               z_a * 1e3, a->vtk);
+    free(u);
+    return status;
 }
 
 /* Which models to run: the case's, or --model's. */
@@ -111,19 +160,34 @@ int rs_cmd_verify(int argc, char **argv, rs_diag *d)
         rs_diag_error(d, NULL, 0, NULL, "out of memory for %d result rows", per_model * n_models);
         return RS_ERR_NOMEM;
     }
+    /* the corotational helix is the default (docs/nonlinear.md: the linear one is off by
+     * more than 1 % at the trip speed); fe.nonlinear and --linear/--nonlinear choose */
+    int nonlinear = a.nonlinear >= 0 ? a.nonlinear : c.fe.nonlinear, has_helix = 0;
+    for (int k = 0; k < n_models; k++) has_helix |= kinds[k] == RS_MODEL_HELIX;
+    if ((a.nonlinear == 1 || a.vtk) && !has_helix) {
+        rs_diag_error(d, c.path, 0, a.vtk ? "--vtk" : "--nonlinear", "applies to the helix model only (add --model helix)");
+        free(rows);
+        rs_case_free(&c);
+        return RS_ERR_USAGE;
+    }
     rs_case_echo(stdout, &c);
     for (int k = 0; k < n_models && status == RS_OK; k++) {
         rs_model *m = build_model(&c, kinds[k], elements, &status, d);
         if (!m) break;
         status = RS_OK;
         rs_verify_row *mine = rows + (size_t)k * (size_t)per_model;
-        status = rs_verify_run(&c.spring, m, c.n_speeds, c.speeds, c.n_offsets, c.offsets, mine,
-                               rs_cli_progress, "verify", d);
+        int nl = nonlinear && kinds[k] == RS_MODEL_HELIX;
+        if (kinds[k] == RS_MODEL_HELIX)
+            printf(nl ? "Geometrically nonlinear (corotational) helix: Newton with load stepping\n"
+                      : "Linear helix (--linear or fe.nonlinear = false)\n");
+        status = rs_verify_run_opt(&c.spring, m, nl, c.n_speeds, c.speeds, c.n_offsets, c.offsets, mine,
+                                   rs_cli_progress, "verify", d);
         if (status == RS_OK) rs_verify_print(stdout, &c, mine, per_model, elements);
         if (status == RS_OK && kinds[k] == RS_MODEL_HELIX) {
             double rate;
-            status = rs_verify_fe_rate(&c.spring, m, &rate, d);
+            status = rs_verify_fe_rate(&c.spring, m, nl, &rate, d);
             if (status == RS_OK) rs_verify_print_helix(stdout, &c, mine, per_model, rate);
+            if (status == RS_OK && a.vtk) status = write_vtk(&a, &c, m, d);
         }
         rs_model_free(m);
     }

@@ -142,7 +142,8 @@ static void adapt_progress(void *vctx, int done, int total) {
     a->fn(a->ctx, a->offset + done, a->total);
 }
 
-int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *ctx, rs_diag *d) {
+int rs_curve_generate(rs_model *m, const rs_spring *nonlinear, rs_curve *c, rs_progress_fn progress, void *ctx,
+                      rs_diag *d) {
     int st = rs_curve_check(c, 0, d);
     if (st != RS_OK) return st;
     double l_saved = m->free_length - m->installed_length;
@@ -160,7 +161,12 @@ int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *c
          * factorisation depends on omega only, the positions are right-hand sides */
         rs_model_set_precompression(m, m->free_length - c->length[i]);
         pa.offset = i * ns;
-        st = rs_model_sweep(m, ns, c->speed, np, c->z_in, pts, progress ? adapt_progress : NULL, &pa, d);
+        if (nonlinear) {
+            st = rs_model_sweep_nonlinear(m, nonlinear, ns, c->speed, np, c->z_in, pts, d);
+            if (progress) progress(ctx, (i + 1) * ns, c->n_length * ns);
+        } else {
+            st = rs_model_sweep(m, ns, c->speed, np, c->z_in, pts, progress ? adapt_progress : NULL, &pa, d);
+        }
         for (int j = 0; st == RS_OK && j < ns; j++)
             for (int k = 0; st == RS_OK && k < np; k++) {
                 const rs_model_point *pt = &pts[(size_t)j * (size_t)np + (size_t)k];
@@ -172,6 +178,13 @@ int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *c
                                   c->speed[j], c->speed[j] / RS_RPM, rs_model_kind_name(m->kind),
                                   pt->failed_dof);
                     st = RS_CRITICAL;
+                } else if (pt->status != RS_OK) {
+                    rs_diag_error(d, NULL, 0, "speeds",
+                                  "no nonlinear equilibrium at L' = %.6g mm, %.6g rpm, z_in = %.6g mm (%s): "
+                                  "narrow the table's range", c->length[i] * 1e3, c->speed[j] / RS_RPM,
+                                  c->z_in[k] * 1e3,
+                                  pt->status == RS_ERR_PHYSICS ? "turns overlap" : rs_strerror(pt->status));
+                    st = pt->status == RS_ERR_PHYSICS ? RS_ERR_PHYSICS : RS_ERR_NUMERIC;
                 } else if (!isfinite(pt->c_adjusting) || !isfinite(pt->c_striking)) {
                     rs_diag_error(d, NULL, 0, "forces",
                                   "non-finite seat force at L' = %.6g mm, %.6g rad/s, z_in = %.6g mm",

@@ -76,8 +76,11 @@ int rs_curve_critical_speed(const rs_model *m, double guess, double *omega_c, rs
  * RS_CRITICAL when a speed is at or past the FE critical speed (the table is
  * then incomplete and must not be written: stop the speed range below it);
  * RS_ERR_INPUT for bad axes (also: speeds reaching c->omega_c when set);
- * RS_ERR_NUMERIC for a non-finite force; failures of the sweep. */
-int rs_curve_generate(rs_model *m, rs_curve *c, rs_progress_fn progress, void *ctx, rs_diag *d);
+ * RS_ERR_NUMERIC for a non-finite force; failures of the sweep.  With
+ * nonlinear (the model's spring) the geometrically nonlinear helix sweep is
+ * used (docs/nonlinear.md), NULL: the linear one. */
+int rs_curve_generate(rs_model *m, const rs_spring *nonlinear, rs_curve *c, rs_progress_fn progress, void *ctx,
+                      rs_diag *d);
 
 /* ---- CSV I/O (docs/curves.md) ----------------------------------------------
  * Write c to path through a temporary file renamed on success: '#' comment

@@ -10,7 +10,8 @@ typedef struct rs_verify_row {
     rs_model_kind model;
     double omega;        /* [rad/s] */
     double z_a, z_h;     /* seat positions [m] */
-    int fe_status;       /* RS_OK or RS_CRITICAL (FE values unset) */
+    int fe_status;       /* RS_OK; otherwise the FE values are unset: RS_CRITICAL, or for the
+                            nonlinear helix RS_ERR_PHYSICS (turns overlap) or RS_ERR_NUMERIC */
     int closed_status;   /* RS_OK, RS_LIFTOFF (values set) or RS_CRITICAL (unset) */
     double fe_adjusting, fe_striking;         /* compressive seat forces, FE [N] */
     double closed_adjusting, closed_striking; /* the same, closed form [N] */
@@ -30,9 +31,15 @@ typedef struct rs_verify_row {
 int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const double *omega,
                   int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
                   void *ctx, rs_diag *d);
+/* The same with the geometrically nonlinear (corotational) helix when
+ * nonlinear is 1 (docs/nonlinear.md); rs_verify_run is this with 0. */
+int rs_verify_run_opt(const rs_spring *s, const rs_model *m, int nonlinear, int n_speed, const double *omega,
+                      int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
+                      void *ctx, rs_diag *d);
 /* The FE model's static rate: the striking seat force at rest over the
- * precompression [N/m].  RS_OK or a solver failure. */
-int rs_verify_fe_rate(const rs_spring *s, const rs_model *m, double *rate, rs_diag *d);
+ * precompression [N/m] (nonlinear: of the corotational model).  RS_OK or a
+ * solver failure. */
+int rs_verify_fe_rate(const rs_spring *s, const rs_model *m, int nonlinear, double *rate, rs_diag *d);
 
 /* Relative difference (fe - closed)/closed, NAN when either is missing. */
 double rs_verify_rel_diff(double fe, double closed, int fe_ok, int closed_ok);

@@ -13,11 +13,20 @@ double rs_verify_rel_diff(double fe, double closed, int fe_ok, int closed_ok)
     return (fe - closed) / closed;
 }
 
-int rs_verify_fe_rate(const rs_spring *s, const rs_model *m, double *rate, rs_diag *d)
+/* The linear or the nonlinear sweep. */
+static int sweep(const rs_spring *s, const rs_model *m, int nonlinear, int n_speed, const double *omega,
+                 int n_offset, const double *z_a, rs_model_point *out, rs_progress_fn progress, void *ctx,
+                 rs_diag *d)
+{
+    if (nonlinear) return rs_model_sweep_nonlinear(m, s, n_speed, omega, n_offset, z_a, out, d);
+    return rs_model_sweep(m, n_speed, omega, n_offset, z_a, out, progress, ctx, d);
+}
+
+int rs_verify_fe_rate(const rs_spring *s, const rs_model *m, int nonlinear, double *rate, rs_diag *d)
 {
     double omega = 0.0, za = 0.0;
     rs_model_point pt;
-    int status = rs_model_sweep(m, 1, &omega, 1, &za, &pt, NULL, NULL, d);
+    int status = sweep(s, m, nonlinear, 1, &omega, 1, &za, &pt, NULL, NULL, d);
     if (status != RS_OK) return status;
     if (pt.status != RS_OK) return RS_ERR_NUMERIC;
     *rate = pt.c_striking / rs_spring_precompression(s);
@@ -28,14 +37,21 @@ int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const doub
                   int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
                   void *ctx, rs_diag *d)
 {
+    return rs_verify_run_opt(s, m, 0, n_speed, omega, n_offset, z_a, rows, progress, ctx, d);
+}
+
+int rs_verify_run_opt(const rs_spring *s, const rs_model *m, int nonlinear, int n_speed, const double *omega,
+                      int n_offset, const double *z_a, rs_verify_row *rows, rs_progress_fn progress,
+                      void *ctx, rs_diag *d)
+{
     size_t n = (size_t)n_speed * (size_t)n_offset;
     rs_model_point *pts = calloc(n ? n : 1, sizeof *pts);
     if (!pts) return RS_ERR_NOMEM;
     double fe_rate = s->rate;
-    int status = rs_spring_precompression(s) > 0 ? rs_verify_fe_rate(s, m, &fe_rate, d) : RS_OK;
+    int status = rs_spring_precompression(s) > 0 ? rs_verify_fe_rate(s, m, nonlinear, &fe_rate, d) : RS_OK;
     rs_spring with_fe_rate = *s;
     with_fe_rate.rate = fe_rate;
-    if (status == RS_OK) status = rs_model_sweep(m, n_speed, omega, n_offset, z_a, pts, progress, ctx, d);
+    if (status == RS_OK) status = sweep(s, m, nonlinear, n_speed, omega, n_offset, z_a, pts, progress, ctx, d);
     double omega_c = rs_spring_critical_speed(s);
     for (size_t i = 0; status == RS_OK && i < n; i++) {
         rs_verify_row *row = &rows[i];
@@ -55,7 +71,7 @@ int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const doub
         if (row->seated_status == RS_CRITICAL) row->seated_adjusting = row->seated_striking = NAN;
         /* no FE number at or past the continuous critical speed either: the
          * discrete model may still be definite there, but it is meaningless */
-        row->fe_status = (pt->status == RS_OK && row->closed_status != RS_CRITICAL) ? RS_OK : RS_CRITICAL;
+        row->fe_status = pt->status != RS_OK ? pt->status : row->closed_status == RS_CRITICAL ? RS_CRITICAL : RS_OK;
         if (row->fe_status == RS_OK) {
             row->fe_adjusting = pt->c_adjusting;
             row->fe_striking = pt->c_striking;
@@ -66,6 +82,11 @@ int rs_verify_run(const rs_spring *s, const rs_model *m, int n_speed, const doub
         if (row->closed_status == RS_CRITICAL)
             snprintf(row->note, sizeof row->note,
                      "refused: at or past the critical speed %.6g rpm (phi >= pi)", omega_c / RS_RPM);
+        else if (pt->status == RS_ERR_PHYSICS)
+            snprintf(row->note, sizeof row->note,
+                     "refused: turns of the deformed helix overlap (coil contact is not modelled)");
+        else if (pt->status != RS_OK && pt->status != RS_CRITICAL)
+            snprintf(row->note, sizeof row->note, "refused: the nonlinear solution did not converge");
         else if (pt->status == RS_CRITICAL)
             snprintf(row->note, sizeof row->note,
                      "refused: FE stiffness not positive definite (critical speed of the %s model, dof %d)",
