@@ -105,3 +105,60 @@ int rs_test_dir_entries(const char *dir)
     closedir(d);
     return n;
 }
+
+rs_spring rs_test_inner_spring(void)
+{
+    rs_spring s = {.wire_d = 1.6e-3, .mean_d = 12e-3, .n_active = 8, .n_dead = 1, .free_length = 40e-3,
+                   .installed_length = 34e-3, .youngs = 206e9, .poisson = 0.3, .density = 7850};
+    snprintf(s.name, sizeof s.name, "inner");
+    rs_spring_derive(&s);
+    return s;
+}
+
+rs_spring rs_test_outer_spring(void)
+{
+    rs_spring s = {.wire_d = 2.5e-3, .mean_d = 22e-3, .n_active = 6, .n_dead = 1, .free_length = 50e-3,
+                   .installed_length = 42e-3, .youngs = 206e9, .poisson = 0.3, .density = 7850};
+    snprintf(s.name, sizeof s.name, "outer");
+    rs_spring_derive(&s);
+    return s;
+}
+
+static int compare_names(const void *a, const void *b)
+{
+    return strcmp(((const rs_bad_case *)a)->path, ((const rs_bad_case *)b)->path);
+}
+
+int rs_test_bad_cases(const char *prefix, const char *skip, rs_bad_case **out)
+{
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s", rs_test_source_path("tests/data"));
+    DIR *dp = opendir(dir);
+    ck_assert_msg(dp != NULL, "cannot open %s", dir);
+    int n = 0, cap = 64;
+    rs_bad_case *list = malloc((size_t)cap * sizeof *list);
+    struct dirent *e;
+    while ((e = readdir(dp))) {
+        size_t len = strlen(e->d_name), lp = strlen(prefix);
+        if (strncmp(e->d_name, prefix, lp) || (skip && !strncmp(e->d_name, skip, strlen(skip))) || len < 5 ||
+            strcmp(e->d_name + len - 4, ".cfg"))
+            continue;
+        if (n == cap) list = realloc(list, (size_t)(cap *= 2) * sizeof *list);
+        rs_bad_case *b = &list[n++];
+        snprintf(b->path, sizeof b->path, "%s/%s", dir, e->d_name);
+        char err[4400], want[1024] = "";
+        snprintf(err, sizeof err, "%s/%.*s.err", dir, (int)(len - 4), e->d_name);
+        FILE *f = fopen(err, "r");
+        ck_assert_msg(f != NULL, "%s has no .err file", e->d_name);
+        ck_assert(fgets(want, sizeof want, f));
+        fclose(f);
+        want[strcspn(want, "\n")] = '\0';
+        const char *tail = strstr(want, "FILE");
+        ck_assert_msg(tail != NULL, "%s: the .err line must start with FILE", e->d_name);
+        snprintf(b->message, sizeof b->message, "%s%s", b->path, tail + 4);
+    }
+    closedir(dp);
+    qsort(list, (size_t)n, sizeof *list, compare_names);
+    *out = list;
+    return n;
+}

@@ -7,6 +7,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "rs_formula.h"
+
 /* |got - want| <= rtol |want| (GSL's gsl_test_rel idea); both must be finite. */
 #define ck_assert_rel(got, want, rtol)                                                         \
     do {                                                                                       \
@@ -16,6 +18,10 @@
                       "%s = %.17g, expected %s = %.17g within %.3g relative (off by %.3g)",    \
                       #got, rs_g_, #want, rs_w_, rs_t_, fabs(rs_g_ - rs_w_) / fabs(rs_w_));    \
     } while (0)
+
+/* The project's two springs (cases/inner.cfg, cases/outer.cfg), SI, derived. */
+rs_spring rs_test_inner_spring(void);
+rs_spring rs_test_outer_spring(void);
 
 /* Path of a file in the source tree (RS_SOURCE_DIR set by CTest); static buffer. */
 const char *rs_test_source_path(const char *relative);
@@ -30,6 +36,17 @@ int rs_test_run_cli(const char *const *args, char **out, char **err);
 
 /* Run one suite and return the process exit code for main(). */
 int rs_test_main(Suite *s);
+
+/* A bad input of tests/data: its path and the message it must give (the
+ * first line of the matching .err file, FILE replaced by the path). */
+typedef struct rs_bad_case {
+    char path[4400];
+    char message[6000];
+} rs_bad_case;
+/* The tests/data files named PREFIX*.cfg (but not SKIP*, when skip is not
+ * NULL), sorted, with their expected messages; malloc'd, caller frees.
+ * Returns the count (fails the test if a .err file is missing). */
+int rs_test_bad_cases(const char *prefix, const char *skip, rs_bad_case **out);
 
 /* 1 when the file exists. */
 int rs_test_exists(const char *path);

@@ -1,6 +1,5 @@
 /* test_case.c: case files: the shipped cases load; every bad case gives its exact message */
 /* SPDX-License-Identifier: MIT */
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -59,41 +58,21 @@ START_TEST(overrides_and_lists)
 }
 END_TEST
 
-/* tests/data/bad_NAME.cfg must give the line in bad_NAME.err (FILE = path). */
+/* tests/data/bad_NAME.cfg must give the line in bad_NAME.err (FILE = path);
+ * bad_trip_*.cfg are trip cases (test_trip_cli). */
 START_TEST(bad_cases_give_their_message)
 {
-    const char *data = rs_test_source_path("tests/data");
-    char dir[4096];
-    snprintf(dir, sizeof dir, "%s", data);
-    DIR *dp = opendir(dir);
-    ck_assert_ptr_nonnull(dp);
-    struct dirent *e;
-    int n = 0;
-    while ((e = readdir(dp))) {
-        size_t len = strlen(e->d_name);
-        if (strncmp(e->d_name, "bad_", 4) || !strncmp(e->d_name, "bad_trip_", 9) || len < 5 ||
-            strcmp(e->d_name + len - 4, ".cfg"))
-            continue; /* bad_trip_*.cfg are trip cases: test_trip_cli */
-        char cfg[4400], err[4400], want[1024] = "", line[5500];
-        snprintf(cfg, sizeof cfg, "%s/%s", dir, e->d_name);
-        snprintf(err, sizeof err, "%s/%.*s.err", dir, (int)(len - 4), e->d_name);
-        FILE *f = fopen(err, "r");
-        ck_assert_msg(f != NULL, "%s has no .err file", e->d_name);
-        ck_assert(fgets(want, sizeof want, f));
-        fclose(f);
-        want[strcspn(want, "\n")] = '\0';
-        const char *tail = strstr(want, "FILE");
-        ck_assert_ptr_nonnull(tail);
-        snprintf(line, sizeof line, "%s%s", cfg, tail + 4);
+    rs_bad_case *bad;
+    int n = rs_test_bad_cases("bad_", "bad_trip_", &bad);
+    for (int i = 0; i < n; i++) {
         rs_diag *d = rs_diag_alloc();
         rs_case c;
-        ck_assert_int_eq(rs_case_load(cfg, &c, d), RS_ERR_INPUT);
-        ck_assert_msg(d->n >= 1 && strcmp(d->text[0], line) == 0, "%s:\n  got  %s\n  want %s", e->d_name,
-                      d->n ? d->text[0] : "(nothing)", line);
+        ck_assert_int_eq(rs_case_load(bad[i].path, &c, d), RS_ERR_INPUT);
+        ck_assert_msg(d->n >= 1 && strcmp(d->text[0], bad[i].message) == 0, "%s:\n  got  %s\n  want %s",
+                      bad[i].path, d->n ? d->text[0] : "(nothing)", bad[i].message);
         rs_diag_free(d);
-        n++;
     }
-    closedir(dp);
+    free(bad);
     ck_assert_int_ge(n, 15);
 }
 END_TEST

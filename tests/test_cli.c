@@ -1,6 +1,5 @@
 /* test_cli.c: the rotspring binary: exit codes, messages, no output left behind, CSV columns */
 /* SPDX-License-Identifier: MIT */
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,33 +8,23 @@
 
 START_TEST(bad_cases_exit_1_without_output)
 {
-    const char *data = rs_test_source_path("tests/data");
-    char dir[4096];
-    snprintf(dir, sizeof dir, "%s", data);
-    DIR *dp = opendir(dir);
-    ck_assert_ptr_nonnull(dp);
-    struct dirent *e;
-    int n = 0;
-    while ((e = readdir(dp))) {
-        size_t len = strlen(e->d_name);
-        if (strncmp(e->d_name, "bad_", 4) || !strncmp(e->d_name, "bad_trip_", 9) || len < 5 ||
-            strcmp(e->d_name + len - 4, ".cfg"))
-            continue; /* bad_trip_*.cfg are trip cases: test_trip_cli */
-        char cfg[4400], csv[512], plot[512];
-        snprintf(cfg, sizeof cfg, "%s/%s", dir, e->d_name);
+    rs_bad_case *bad;
+    int n = rs_test_bad_cases("bad_", "bad_trip_", &bad);
+    for (int i = 0; i < n; i++) {
+        char csv[512], plot[512];
         const char *out = rs_test_tmpdir();
         snprintf(csv, sizeof csv, "%s/out.csv", out);
         snprintf(plot, sizeof plot, "%s/out.png", out);
-        const char *args[] = {"verify", cfg, "--csv", csv, "--plot", plot, NULL};
+        const char *args[] = {"verify", bad[i].path, "--csv", csv, "--plot", plot, NULL};
         char *err = NULL;
         int code = rs_test_run_cli(args, NULL, &err);
-        ck_assert_msg(code == 1, "%s: exit %d", e->d_name, code);
-        ck_assert_msg(err && strstr(err, cfg) && strstr(err, ": error: "), "%s: stderr \"%s\"", e->d_name, err);
-        ck_assert_msg(rs_test_dir_entries(out) == 0, "%s left output behind", e->d_name);
+        ck_assert_msg(code == 1, "%s: exit %d", bad[i].path, code);
+        ck_assert_msg(err && strncmp(err, bad[i].message, strlen(bad[i].message)) == 0, "%s: stderr \"%s\"",
+                      bad[i].path, err);
+        ck_assert_msg(rs_test_dir_entries(out) == 0, "%s left output behind", bad[i].path);
         free(err);
-        n++;
     }
-    closedir(dp);
+    free(bad);
     ck_assert_int_ge(n, 15);
 }
 END_TEST

@@ -8,21 +8,6 @@
 #include "rs_curve.h"
 #include "rs_test.h"
 
-static rs_spring inner_spring(void) {
-    rs_spring s = {.name = "inner",
-                   .wire_d = 1.6e-3,
-                   .mean_d = 12e-3,
-                   .n_active = 8,
-                   .n_dead = 1,
-                   .free_length = 40e-3,
-                   .installed_length = 34e-3,
-                   .youngs = 206e9,
-                   .poisson = 0.3,
-                   .density = 7850};
-    rs_spring_derive(&s);
-    return s;
-}
-
 static void linspace(double lo, double hi, int n, double *x) {
     for (int i = 0; i < n; i++)
         x[i] = i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1);
@@ -64,7 +49,7 @@ static double table_scale(const rs_curve *c) {
 START_TEST(fe_critical_speed_near_closed_form) {
     /* consistent mass overestimates frequencies: omega_c(FE) >= pi sqrt(k/m_s),
      * by O(h^2) (theory 3): pi^2/(12 n^2) ~ 2e-4 relative for n = 64 */
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m = rs_model_build_1d(&s, RS_MODEL_BAR, 64, RS_MASS_CONSISTENT, d);
     double wc, w_cf = rs_spring_critical_speed(&s);
@@ -83,7 +68,7 @@ START_TEST(fe_critical_speed_near_closed_form) {
 END_TEST
 
 START_TEST(grid_points_are_the_models_sweep) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m;
     rs_curve *c = bar_table(&s, &m, 64, 4, 9, 5, 0.9, d);
@@ -118,7 +103,7 @@ START_TEST(fe_is_affine_in_length_and_position) {
     /* linear FE: reactions = R_l l + R_z z_a + r_0 at fixed omega (theory 3), no
      * cross term; so is the closed form: C_a = k l - k (A + B) z_a - k B (L_0 - l).
      * Rounding of a solve with cond(K) ~ n^2 = 4e3 is ~1e-12 of the forces. */
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m;
     rs_curve *c = bar_table(&s, &m, 64, 6, 9, 7, 0.9, d);
@@ -166,7 +151,7 @@ START_TEST(between_grid_points_closed_form) {
      *   interpolating a table of closed-form values on the same grid.  O(h^3):
      *   3.5e-5 for 17 speeds to 0.9 omega_c (docs/curves.md 3; 4e-3 with the pole left in).
      * The total must stay within their sum everywhere (plus rounding). */
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m;
     rs_curve *c = bar_table(&s, &m, 64, 3, 17, 4, 0.9, d);
@@ -231,7 +216,7 @@ START_TEST(between_grid_points_closed_form) {
 END_TEST
 
 START_TEST(generation_refuses_the_critical_speed) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m = rs_model_build_1d(&s, RS_MODEL_BAR, 16, RS_MASS_CONSISTENT, d);
     double wc;
@@ -466,7 +451,7 @@ END_TEST
 /* ---- CSV -------------------------------------------------------------------- */
 
 START_TEST(write_read_round_trip) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m;
     rs_curve *c = bar_table(&s, &m, 32, 3, 7, 4, 0.9, d);
@@ -607,7 +592,7 @@ START_TEST(cli_writes_a_table) {
     ck_assert_double_eq(c->speed[0], 0.0);
     ck_assert_rel(c->speed[8], 2.1 * 3000.0 * RS_RPM, 1e-12);
     /* at rest both seats carry k (L_0 - L') (the bar at rest is exact) */
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double fin, fout;
     ck_assert_int_eq(rs_curve_eval(c, 33e-3, 0.0, 21e-3, &fin, &fout), RS_OK);
     ck_assert_rel(fin, s.rate * 7e-3, 1e-10);

@@ -6,18 +6,9 @@
 #include "rs_test.h"
 #include "rs_util.h"
 
-/* The spring of docs/theory.md's worked example. */
-static rs_spring inner_spring(void)
-{
-    rs_spring s = {.wire_d = 1.6e-3, .mean_d = 12e-3, .n_active = 8, .n_dead = 1, .free_length = 40e-3,
-                   .installed_length = 34e-3, .youngs = 206e9, .poisson = 0.3, .density = 7850};
-    rs_spring_derive(&s);
-    return s;
-}
-
 START_TEST(textbook_values)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     /* worked numbers quoted (3 digits) in the theory notes */
     ck_assert_rel(s.rate, 4.70e3, 5e-3);
     ck_assert_rel(s.mass, 5.95e-3, 5e-3);
@@ -101,7 +92,7 @@ END_TEST
 
 START_TEST(critical_and_liftoff)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double wc = rs_spring_critical_speed(&s), ca = -1, ch = -1;
     ck_assert_rel(wc, RS_PI * sqrt(s.rate / s.mass), 1e-15);
     ck_assert_int_eq(rs_spring_end_forces(&s, 0.0, wc, &ca, &ch), RS_CRITICAL);
@@ -118,7 +109,7 @@ END_TEST
 
 START_TEST(seated_variant)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double w = 0.3 * rs_spring_critical_speed(&s), za = 0.004, ca, ch, pa, ph;
     /* no dead coils: the seated variant is the plain closed form shifted by d/2 at each end */
     rs_spring bare = s;

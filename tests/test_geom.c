@@ -10,35 +10,6 @@
 #include "rs_test.h"
 #include "rs_util.h"
 
-/* The two springs of the project (issue 3), SI. */
-static rs_spring inner_spring(void) {
-    rs_spring s = {0};
-    snprintf(s.name, sizeof s.name, "inner");
-    s.wire_d = 1.6e-3;
-    s.mean_d = 12e-3;
-    s.n_active = 8;
-    s.n_dead = 1;
-    s.free_length = 40e-3;
-    s.installed_length = 34e-3;
-    s.youngs = 206e9;
-    s.poisson = 0.3;
-    s.density = 7850;
-    rs_spring_derive(&s);
-    return s;
-}
-
-static rs_spring outer_spring(void) {
-    rs_spring s = inner_spring();
-    snprintf(s.name, sizeof s.name, "outer");
-    s.wire_d = 2.5e-3;
-    s.mean_d = 22e-3;
-    s.n_active = 6;
-    s.free_length = 50e-3;
-    s.installed_length = 42e-3;
-    rs_spring_derive(&s);
-    return s;
-}
-
 /* 1 when some message in d contains text */
 static int diag_has(const rs_diag *d, const char *text) {
     for (int i = 0; i < d->n; i++)
@@ -53,7 +24,7 @@ static void print_diag(const rs_diag *d) {
 
 /* ---- generation ------------------------------------------------------------ */
 START_TEST(test_helix_geometry) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_mesh *m = rs_mesh_helix(&s, 24, d);
     ck_assert_ptr_nonnull(m);
@@ -101,7 +72,7 @@ START_TEST(test_helix_geometry) {
 END_TEST
 
 START_TEST(test_helix_fractional_coils) {
-    rs_spring s = outer_spring();
+    rs_spring s = rs_test_outer_spring();
     s.n_active = 5.5;
     s.n_dead = 0.75;
     rs_diag *d = rs_diag_alloc();
@@ -115,18 +86,18 @@ START_TEST(test_helix_fractional_coils) {
 END_TEST
 
 START_TEST(test_helix_bad_input) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     ck_assert_ptr_null(rs_mesh_helix(&s, 5, d));
     ck_assert(diag_has(d, "fe.per_coil: must be at least 6"));
     s.free_length = 15e-3; /* solid length is 16 mm */
     ck_assert_ptr_null(rs_mesh_helix(&s, 24, d));
     ck_assert(diag_has(d, "at or below the solid length"));
-    s = inner_spring();
+    s = rs_test_inner_spring();
     s.n_dead = 0;
     ck_assert_ptr_null(rs_mesh_helix(&s, 24, d));
     ck_assert(diag_has(d, "closed end coils"));
-    s = inner_spring();
+    s = rs_test_inner_spring();
     s.mean_d = s.wire_d;
     ck_assert_ptr_null(rs_mesh_helix(&s, 24, d));
     ck_assert_int_eq(d->n_errors, 4);
@@ -151,7 +122,7 @@ static void assert_same_mesh(const rs_mesh *a, const rs_mesh *b, double tol) {
 }
 
 START_TEST(test_msh_round_trip) {
-    rs_spring springs[2] = {inner_spring(), outer_spring()};
+    rs_spring springs[2] = {rs_test_inner_spring(), rs_test_outer_spring()};
     char path[512];
     snprintf(path, sizeof path, "%s/round.msh", rs_test_tmpdir());
     for (int k = 0; k < 2; k++) {
@@ -180,7 +151,7 @@ START_TEST(test_msh_round_trip) {
 END_TEST
 
 START_TEST(test_msh_write_unwritable) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_mesh *m = rs_mesh_helix(&s, 6, d);
     ck_assert_int_eq(rs_mesh_write(m, "/dev/null/x.msh", d), RS_ERR_IO);
@@ -196,7 +167,7 @@ END_TEST
 /* The meshes shipped in meshes/ are what the generator makes today.  With
  * RS_WRITE_MESHES=1 in the environment this test (re)writes them. */
 START_TEST(test_shipped_meshes) {
-    rs_spring springs[2] = {inner_spring(), outer_spring()};
+    rs_spring springs[2] = {rs_test_inner_spring(), rs_test_outer_spring()};
     const char *files[2] = {"meshes/inner.msh", "meshes/outer.msh"};
     for (int k = 0; k < 2; k++) {
         rs_diag *d = rs_diag_alloc();
@@ -318,7 +289,7 @@ START_TEST(test_msh_gmsh_reads_ours) {
         printf("test_msh_gmsh_reads_ours: SKIPPED (gmsh not on PATH)\n");
         return;
     }
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_mesh *m = rs_mesh_helix(&s, 24, d);
     const char *dir = rs_test_tmpdir();

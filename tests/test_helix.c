@@ -11,34 +11,6 @@
 #include "rs_test.h"
 #include "rs_util.h"
 
-static rs_spring inner_spring(void) {
-    rs_spring s = {0};
-    snprintf(s.name, sizeof s.name, "inner");
-    s.wire_d = 1.6e-3;
-    s.mean_d = 12e-3;
-    s.n_active = 8;
-    s.n_dead = 1;
-    s.free_length = 40e-3;
-    s.installed_length = 34e-3;
-    s.youngs = 206e9;
-    s.poisson = 0.3;
-    s.density = 7850;
-    rs_spring_derive(&s);
-    return s;
-}
-
-static rs_spring outer_spring(void) {
-    rs_spring s = inner_spring();
-    snprintf(s.name, sizeof s.name, "outer");
-    s.wire_d = 2.5e-3;
-    s.mean_d = 22e-3;
-    s.n_active = 6;
-    s.free_length = 50e-3;
-    s.installed_length = 42e-3;
-    rs_spring_derive(&s);
-    return s;
-}
-
 static void print_diag(const rs_diag *d) {
     for (int i = 0; i < d->n; i++)
         fprintf(stderr, "  diag: %s\n", d->text[i]);
@@ -82,7 +54,7 @@ static double norm3(const double v[3]) { return sqrt(v[0] * v[0] + v[1] * v[1] +
 
 /* ---- model layout -------------------------------------------------------- */
 START_TEST(test_layout) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_mesh *mesh;
     rs_model *m = build(&s, 24, &mesh);
     ck_assert_int_eq(m->kind, RS_MODEL_HELIX);
@@ -116,7 +88,7 @@ END_TEST
 /* ---- static rate against G d^4 / (8 D^3 n_a) ------------------------------ */
 START_TEST(test_static_rate_convergence) {
     /* small pitch angle: D = 12 mm, pitch 2.6 mm: alpha = 3.9 deg; index 10 */
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     s.wire_d = 1.2e-3;
     s.free_length = 8 * 2.6e-3 + 3 * 1.2e-3;
     s.installed_length = s.free_length - 2e-3;
@@ -148,7 +120,7 @@ START_TEST(test_static_rate_convergence) {
 END_TEST
 
 START_TEST(test_static_rate_project_springs) {
-    rs_spring springs[2] = {inner_spring(), outer_spring()};
+    rs_spring springs[2] = {rs_test_inner_spring(), rs_test_outer_spring()};
     for (int i = 0; i < 2; i++) {
         rs_model *m = build(&springs[i], 24, NULL);
         double k = static_rate(m), kf = rs_spring_rate_formula(&springs[i]);
@@ -166,7 +138,7 @@ END_TEST
  * the Timoshenko element is exact under end loads, so the rate must agree
  * with the generated 6-per-coil mesh to round-off. */
 START_TEST(test_mesh_files) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_mesh *mesh = NULL;
     ck_assert_int_eq(rs_mesh_read(rs_test_source_path("meshes/inner.msh"), &mesh, d), RS_OK);
@@ -177,7 +149,7 @@ START_TEST(test_mesh_files) {
     rs_model_free(m);
     rs_mesh_free(mesh);
 
-    rs_spring g = inner_spring();
+    rs_spring g = rs_test_inner_spring();
     g.n_active = 2;
     g.free_length = 2 * 4.4e-3 + 3 * 1.6e-3;
     g.installed_length = g.free_length - 1e-3;
@@ -200,7 +172,7 @@ END_TEST
  * centreline and part of each dead coil works: the spring is softer.  Built
  * here by dropping the rotation constraints of the default model. */
 START_TEST(test_seat_rotations_free) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double kf = rs_spring_rate_formula(&s);
     printf("seats holding translations only, inner spring:\n  per_coil   k_held [N/mm]   k_free [N/mm]   "
            "k_free/k_formula - 1   extra active coils\n");
@@ -230,7 +202,7 @@ END_TEST
 
 /* ---- rigid modes of the free (unconstrained) assembled K -------------------- */
 START_TEST(test_rigid_modes) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_model *m = build(&s, 24, NULL);
     int n = m->n_dof;
     double *u = calloc((size_t)n, sizeof *u), *y = calloc((size_t)n, sizeof *y);
@@ -288,7 +260,7 @@ END_TEST
 
 /* ---- conservation: the seats carry the whole centrifugal load ------------- */
 START_TEST(test_conservation) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_model *m = build(&s, 24, NULL);
     double omega_c = rs_spring_critical_speed(&s);
     const double speeds[3] = {0.0, 0.3 * omega_c, 0.7 * omega_c};
@@ -337,7 +309,7 @@ static void transform_mesh(rs_mesh *mesh, double sx, double sy) {
 }
 
 START_TEST(test_symmetry) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double omega = 0.6 * rs_spring_critical_speed(&s), z_a = -0.013;
     rs_diag *d = rs_diag_alloc();
     rs_mesh *mesh = rs_mesh_helix(&s, 24, d);
@@ -418,7 +390,7 @@ START_TEST(test_slender_limit) {
     printf("slender limit: z_a = -L/2, omega = omega_c(FE)/2; relative difference of C - k l\n");
     printf("  n_a   D [mm]   L/D   omega_c FE/axial   adjusting     striking   | raw: adjusting  striking\n");
     for (int i = 0; i < 4; i++) {
-        rs_spring s = inner_spring();
+        rs_spring s = rs_test_inner_spring();
         double pitch = 40e-3 / n_a[i];
         s.wire_d = 0.5 * pitch;
         s.mean_d = 6.0 * s.wire_d;
@@ -475,7 +447,7 @@ END_TEST
 
 /* ---- critical speed ------------------------------------------------------- */
 START_TEST(test_critical_speed) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_model *m = build(&s, 24, NULL);
     double omega_c = rs_spring_critical_speed(&s);
     const double speeds[3] = {0.5 * omega_c, 2.0 * omega_c, 3.0 * omega_c};
@@ -513,7 +485,7 @@ END_TEST
 
 /* ---- bad input ------------------------------------------------------------ */
 START_TEST(test_unrestrained) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_mesh *mesh = rs_mesh_helix(&s, 12, d);
     for (int i = 0; i < mesh->n_node; i++)

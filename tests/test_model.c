@@ -10,14 +10,6 @@
 #include "rs_test.h"
 #include "rs_verify.h"
 
-static rs_spring inner_spring(void)
-{
-    rs_spring s = {.wire_d = 1.6e-3, .mean_d = 12e-3, .n_active = 8, .n_dead = 1, .free_length = 40e-3,
-                   .installed_length = 34e-3, .youngs = 206e9, .poisson = 0.3, .density = 7850};
-    rs_spring_derive(&s);
-    return s;
-}
-
 START_TEST(solver_small_system)
 {
     /* K = tridiag(-1, 2, -1) on 7 dofs, ends fixed at 0 and 1, unit load on
@@ -51,7 +43,7 @@ END_TEST
 
 static double bar_error(int elements, rs_mass_kind mass, double omega, double za, double *rel_a)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_model *m = rs_model_build_1d(&s, RS_MODEL_BAR, elements, mass, d);
     rs_model_point p;
@@ -67,7 +59,7 @@ static double bar_error(int elements, rs_mass_kind mass, double omega, double za
 
 START_TEST(bar_converges_second_order)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double w = 0.6 * rs_spring_critical_speed(&s);
     double prev = 0;
     printf("bar (consistent) convergence at 0.6 omega_c, z_a = 0:\n  elements  rel. error C_h   ratio\n");
@@ -85,7 +77,7 @@ END_TEST
 
 START_TEST(fine_models_match_closed_form)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double wc = rs_spring_critical_speed(&s);
     double speeds[5] = {0.0, 0.2 * wc, 0.4 * wc, 0.6 * wc, 0.79 * wc};
     double offsets[4] = {-0.017, 0.0, 0.01, -0.05};
@@ -110,7 +102,7 @@ START_TEST(reactions_balance_centrifugal_load)
 {
     /* the two seat forces together carry the whole centrifugal load of the
      * deformed spring: C_h - C_a = omega^2 sum M (x0 + u) */
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double w = 0.5 * rs_spring_critical_speed(&s), za[3] = {-0.03, 0.0, 0.02};
     rs_model_kind kinds[2] = {RS_MODEL_CHAIN, RS_MODEL_BAR};
     for (int k = 0; k < 2; k++) {
@@ -131,7 +123,7 @@ END_TEST
 
 START_TEST(mirror_symmetry_1d)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double w = 0.4 * rs_spring_critical_speed(&s);
     double za[2] = {0.005, -0.005 - s.installed_length};
     rs_diag *d = rs_diag_alloc();
@@ -147,7 +139,7 @@ END_TEST
 
 START_TEST(critical_speed_detected)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double wc = rs_spring_critical_speed(&s);
     double speeds[3] = {0.9 * wc, 1.1 * wc, 2.5 * wc}, za = 0.0;
     rs_model_kind kinds[2] = {RS_MODEL_CHAIN, RS_MODEL_BAR};
@@ -175,7 +167,7 @@ END_TEST
 
 START_TEST(liftoff_flagged)
 {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     double w = 0.5 * rs_spring_critical_speed(&s), za = 0.15;
     rs_diag *d = rs_diag_alloc();
     rs_model *m = rs_model_build_1d(&s, RS_MODEL_BAR, 64, RS_MASS_CONSISTENT, d);

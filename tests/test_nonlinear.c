@@ -23,17 +23,6 @@ static rs_spring steel_wire(double d) {
     return s;
 }
 
-static rs_spring inner_spring(void) {
-    rs_spring s = steel_wire(1.6e-3);
-    snprintf(s.name, sizeof s.name, "inner");
-    s.n_active = 8;
-    s.n_dead = 1;
-    s.free_length = 40e-3;
-    s.installed_length = 34e-3;
-    rs_spring_derive(&s);
-    return s;
-}
-
 static void print_diag(const rs_diag *d) {
     for (int i = 0; i < d->n; i++) fprintf(stderr, "  diag: %s\n", d->text[i]);
 }
@@ -362,7 +351,7 @@ static double rel_diff(double a, double b) { return fabs(a - b) / fmax(fabs(a), 
  * order u / D, so a precompression of 1e-9 L_0 must give the linear seat
  * forces to 1e-8 (measured ~1e-9), at rest and spinning. */
 START_TEST(test_linear_limit) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_model *m = build(&s, 24);
     double l = 1e-9 * s.free_length;
     rs_model_set_precompression(m, l);
@@ -398,7 +387,7 @@ END_TEST
 /* Conservation: at the full precompression and 6000 rpm the seats carry the
  * centrifugal load of the deformed spring, sum(seat forces) = F_c, to 1e-9. */
 START_TEST(test_conservation) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_model *m = build(&s, 24);
     double omega[2] = {3300 * RS_RPM, 6000 * RS_RPM}, z_a[3] = {-17e-3, 0.0, 10e-3};
     rs_model_point nl[6];
@@ -425,7 +414,7 @@ END_TEST
 
 /* Newton converges quadratically: the residuals of the last speed step. */
 START_TEST(test_quadratic) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_model *m = build(&s, 24);
     iter_log lg = {0};
     rs_nl_options opt;
@@ -461,7 +450,7 @@ END_TEST
  * stretched wire stiffens), but the turns near the striking seat run into
  * each other: no contact is modelled, so the point is refused. */
 START_TEST(test_coil_contact_refused) {
-    rs_spring s = inner_spring();
+    rs_spring s = rs_test_inner_spring();
     rs_model *m = build(&s, 24);
     double omega = 3500.0, z_a = 0.0; /* linear critical speed: 2921 rad/s */
     rs_model_point lin, nl;

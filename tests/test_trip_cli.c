@@ -73,35 +73,21 @@ END_TEST
 
 START_TEST(bad_trip_cases)
 {
-    char dir[4096];
-    snprintf(dir, sizeof dir, "%s", rs_test_source_path("tests/data"));
-    DIR *dp = opendir(dir);
-    ck_assert_ptr_nonnull(dp);
-    struct dirent *e;
-    int n = 0;
-    while ((e = readdir(dp))) {
-        size_t len = strlen(e->d_name);
-        if (strncmp(e->d_name, "bad_trip_", 9) || strcmp(e->d_name + len - 4, ".cfg")) continue;
-        char cfg[4400], errf[4400], want[1024] = "", line[5500], sum[512];
-        snprintf(cfg, sizeof cfg, "%s/%s", dir, e->d_name);
-        snprintf(errf, sizeof errf, "%s/%.*s.err", dir, (int)(len - 4), e->d_name);
-        FILE *f = fopen(errf, "r");
-        ck_assert_msg(f != NULL, "%s has no .err", e->d_name);
-        ck_assert(fgets(want, sizeof want, f));
-        fclose(f);
-        want[strcspn(want, "\n")] = '\0';
-        snprintf(line, sizeof line, "%s%s", cfg, strstr(want, "FILE") + 4);
+    rs_bad_case *bad;
+    int n = rs_test_bad_cases("bad_trip_", NULL, &bad);
+    for (int i = 0; i < n; i++) {
+        char sum[512];
         const char *out = rs_test_tmpdir();
         snprintf(sum, sizeof sum, "%s/s.csv", out);
-        const char *args[] = {"trip", cfg, "--summary", sum, NULL};
+        const char *args[] = {"trip", bad[i].path, "--summary", sum, NULL};
         char *err = NULL;
         ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 1);
-        ck_assert_msg(err && strncmp(err, line, strlen(line)) == 0, "%s:\n  got  %s\n  want %s", e->d_name, err, line);
+        ck_assert_msg(err && strncmp(err, bad[i].message, strlen(bad[i].message)) == 0, "%s:\n  got  %s\n  want %s",
+                      bad[i].path, err, bad[i].message);
         ck_assert_int_eq(rs_test_dir_entries(out), 0);
         free(err);
-        n++;
     }
-    closedir(dp);
+    free(bad);
     ck_assert_int_ge(n, 8);
 }
 END_TEST

@@ -12,22 +12,6 @@
 #include "rs_test.h"
 #include "rs_util.h"
 
-static rs_spring inner_spring(void) {
-    rs_spring s = {0};
-    snprintf(s.name, sizeof s.name, "inner");
-    s.wire_d = 1.6e-3;
-    s.mean_d = 12e-3;
-    s.n_active = 8;
-    s.n_dead = 1;
-    s.free_length = 40e-3;
-    s.installed_length = 34e-3;
-    s.youngs = 206e9;
-    s.poisson = 0.3;
-    s.density = 7850;
-    rs_spring_derive(&s);
-    return s;
-}
-
 static void print_diag(const rs_diag *d) {
     for (int i = 0; i < d->n; i++) fprintf(stderr, "  diag: %s\n", d->text[i]);
 }
@@ -83,7 +67,7 @@ typedef struct {
 } vtk_case;
 
 static void write_case(vtk_case *c, double omega, double z_a) {
-    c->s = inner_spring();
+    c->s = rs_test_inner_spring();
     rs_diag *d = rs_diag_alloc();
     rs_mesh *mesh = rs_mesh_helix(&c->s, 24, d);
     c->m = rs_model_build_helix(&c->s, mesh, d);
