@@ -110,20 +110,27 @@ int rs_cfg_quantity_elem(rs_reader *r, const config_setting_t *s, const char *pa
     return RS_OK;
 }
 
+/* The member name of group, or NULL when absent; absent and required is an
+ * error (RS_ERR_INPUT). */
+static int member(rs_reader *r, const config_setting_t *group, const char *path, const char *name, int required,
+                  const config_setting_t **out)
+{
+    *out = group ? config_setting_get_member(group, name) : NULL;
+    if (*out || !required) return RS_OK;
+    rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required setting");
+    return RS_ERR_INPUT;
+}
+
 int rs_cfg_quantity(rs_reader *r, const config_setting_t *group, const char *parent,
                     const char *name, rs_dim dim, int required, double def, double *out, int *found)
 {
     char path[256];
-    rs_cfg_path(path, sizeof path, parent, name);
-    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
+    const config_setting_t *s;
+    int status = member(r, group, rs_cfg_path(path, sizeof path, parent, name), name, required, &s);
     if (found) *found = s != NULL;
-    if (!s) {
-        if (required) {
-            rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required setting");
-            return RS_ERR_INPUT;
-        }
-        *out = def;
-        return RS_OK;
+    if (status != RS_OK || !s) {
+        if (status == RS_OK) *out = def;
+        return status;
     }
     return rs_cfg_quantity_elem(r, s, path, dim, out);
 }
@@ -132,15 +139,11 @@ int rs_cfg_int(rs_reader *r, const config_setting_t *group, const char *parent, 
                int required, int def, int *out)
 {
     char path[256];
-    rs_cfg_path(path, sizeof path, parent, name);
-    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
-    if (!s) {
-        if (required) {
-            rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required setting");
-            return RS_ERR_INPUT;
-        }
-        *out = def;
-        return RS_OK;
+    const config_setting_t *s;
+    int status = member(r, group, rs_cfg_path(path, sizeof path, parent, name), name, required, &s);
+    if (status != RS_OK || !s) {
+        if (status == RS_OK) *out = def;
+        return status;
     }
     int type = config_setting_type(s);
     if (type != CONFIG_TYPE_INT && type != CONFIG_TYPE_INT64) {
@@ -160,15 +163,11 @@ int rs_cfg_string(rs_reader *r, const config_setting_t *group, const char *paren
                   int required, const char *def, const char **out)
 {
     char path[256];
-    rs_cfg_path(path, sizeof path, parent, name);
-    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
-    if (!s) {
-        if (required) {
-            rs_diag_error(r->diag, r->path, rs_cfg_line(group), path, "missing required setting");
-            return RS_ERR_INPUT;
-        }
-        *out = def;
-        return RS_OK;
+    const config_setting_t *s;
+    int status = member(r, group, rs_cfg_path(path, sizeof path, parent, name), name, required, &s);
+    if (status != RS_OK || !s) {
+        if (status == RS_OK) *out = def;
+        return status;
     }
     if (config_setting_type(s) != CONFIG_TYPE_STRING) {
         rs_diag_error(r->diag, r->path, rs_cfg_line(s), path, "expected a string in double quotes");
@@ -182,8 +181,8 @@ int rs_cfg_bool(rs_reader *r, const config_setting_t *group, const char *parent,
                 int def, int *out)
 {
     char path[256];
-    rs_cfg_path(path, sizeof path, parent, name);
-    const config_setting_t *s = group ? config_setting_get_member(group, name) : NULL;
+    const config_setting_t *s;
+    member(r, group, rs_cfg_path(path, sizeof path, parent, name), name, 0, &s);
     if (!s) {
         *out = def;
         return RS_OK;
