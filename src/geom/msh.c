@@ -451,29 +451,36 @@ static int read_entities(lexer *lx, msh_data *md) {
     return lex_end(lx, "$EndEntities");
 }
 
-static int read_nodes(lexer *lx, msh_data *md) {
-    lx->section = "$Nodes";
-    long long h[4];
-    if (!lex_expect(lx, "numEntityBlocks numNodes minNodeTag maxNodeTag") ||
-        !lex_ints(lx, 4, 0, h, "numEntityBlocks numNodes minNodeTag maxNodeTag"))
-        return 0;
-    int header_line = lx->lineno;
+/* The four counts that open $Nodes and $Elements; none negative. */
+static int section_header(lexer *lx, const char *fields, long long h[4]) {
+    if (!lex_expect(lx, fields) || !lex_ints(lx, 4, 0, h, fields)) return 0;
     if (h[0] < 0 || h[1] < 0) {
         lex_error(lx, lx->lineno, "negative count in the header");
         return 0;
     }
+    return 1;
+}
+
+/* The four numbers that open entity block b of n_blocks. */
+static int block_header(lexer *lx, const char *fields, long long b, long long n_blocks, long long bh[4]) {
+    if (!lex_expect(lx, fields)) return 0;
+    if (lx->tok[0][0] == '$') {
+        lex_error(lx, lx->lineno, "expected block %lld of %lld, got \"%s\": the header says more entity blocks",
+                  b + 1, n_blocks, lx->tok[0]);
+        return 0;
+    }
+    return lex_ints(lx, 4, 0, bh, fields);
+}
+
+static int read_nodes(lexer *lx, msh_data *md) {
+    lx->section = "$Nodes";
+    long long h[4];
+    if (!section_header(lx, "numEntityBlocks numNodes minNodeTag maxNodeTag", h)) return 0;
+    int header_line = lx->lineno;
     size_t first = md->n_nodes;
     for (long long b = 0; b < h[0]; b++) {
         long long bh[4];
-        if (!lex_expect(lx, "entityDim entityTag parametric numNodesInBlock")) return 0;
-        if (lx->tok[0][0] == '$') {
-            lex_error(lx, lx->lineno,
-                      "expected block %lld of %lld, got \"%s\": the header says more "
-                      "entity blocks",
-                      b + 1, h[0], lx->tok[0]);
-            return 0;
-        }
-        if (!lex_ints(lx, 4, 0, bh, "entityDim entityTag parametric numNodesInBlock")) return 0;
+        if (!block_header(lx, "entityDim entityTag parametric numNodesInBlock", b, h[0], bh)) return 0;
         if (bh[0] < 0 || bh[0] > 3 || bh[2] < 0 || bh[2] > 1 || bh[3] < 0) {
             lex_error(lx, lx->lineno, "bad block header (dimension %lld, parametric %lld, count %lld)", bh[0],
                       bh[2], bh[3]);
@@ -545,26 +552,12 @@ static const char *type_name(long long type) {
 static int read_elements(lexer *lx, msh_data *md) {
     lx->section = "$Elements";
     long long h[4];
-    if (!lex_expect(lx, "numEntityBlocks numElements minElementTag maxElementTag") ||
-        !lex_ints(lx, 4, 0, h, "numEntityBlocks numElements minElementTag maxElementTag"))
-        return 0;
+    if (!section_header(lx, "numEntityBlocks numElements minElementTag maxElementTag", h)) return 0;
     int header_line = lx->lineno;
-    if (h[0] < 0 || h[1] < 0) {
-        lex_error(lx, lx->lineno, "negative count in the header");
-        return 0;
-    }
     long long total = 0;
     for (long long b = 0; b < h[0]; b++) {
         long long bh[4];
-        if (!lex_expect(lx, "entityDim entityTag elementType numElementsInBlock")) return 0;
-        if (lx->tok[0][0] == '$') {
-            lex_error(lx, lx->lineno,
-                      "expected block %lld of %lld, got \"%s\": the header says more "
-                      "entity blocks",
-                      b + 1, h[0], lx->tok[0]);
-            return 0;
-        }
-        if (!lex_ints(lx, 4, 0, bh, "entityDim entityTag elementType numElementsInBlock")) return 0;
+        if (!block_header(lx, "entityDim entityTag elementType numElementsInBlock", b, h[0], bh)) return 0;
         int n_vert;
         if (bh[2] == 1)
             n_vert = 2;
