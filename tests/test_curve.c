@@ -21,7 +21,7 @@ static rs_curve *bar_table(const rs_spring *s, rs_model **mp, int elements, int 
     rs_model *m = rs_model_build_1d(s, RS_MODEL_BAR, elements, RS_MASS_CONSISTENT, d);
     ck_assert_ptr_nonnull(m);
     double wc;
-    ck_assert_int_eq(rs_curve_critical_speed(m, rs_spring_critical_speed(s), &wc, d), RS_OK);
+    ck_assert_int_eq(rs_model_critical_speed(m, rs_spring_critical_speed(s), &wc, d), RS_OK);
     rs_curve *c = rs_curve_alloc(nl, ns, np);
     ck_assert_ptr_nonnull(c);
     snprintf(c->spring, sizeof c->spring, "%s", s->name);
@@ -53,13 +53,13 @@ START_TEST(fe_critical_speed_near_closed_form) {
     rs_diag *d = rs_diag_alloc();
     rs_model *m = rs_model_build_1d(&s, RS_MODEL_BAR, 64, RS_MASS_CONSISTENT, d);
     double wc, w_cf = rs_spring_critical_speed(&s);
-    ck_assert_int_eq(rs_curve_critical_speed(m, w_cf, &wc, d), RS_OK);
+    ck_assert_int_eq(rs_model_critical_speed(m, w_cf, &wc, d), RS_OK);
     ck_assert(wc >= w_cf);
     ck_assert_rel(wc, w_cf, 3e-4);
     /* a starting bracket far too low or too high gives the same speed */
     double wc2, wc3;
-    ck_assert_int_eq(rs_curve_critical_speed(m, 0.01 * w_cf, &wc2, d), RS_OK);
-    ck_assert_int_eq(rs_curve_critical_speed(m, 10.0 * w_cf, &wc3, d), RS_OK);
+    ck_assert_int_eq(rs_model_critical_speed(m, 0.01 * w_cf, &wc2, d), RS_OK);
+    ck_assert_int_eq(rs_model_critical_speed(m, 10.0 * w_cf, &wc3, d), RS_OK);
     ck_assert_rel(wc2, wc, 1e-8);
     ck_assert_rel(wc3, wc, 1e-8);
     rs_model_free(m);
@@ -220,7 +220,7 @@ START_TEST(generation_refuses_the_critical_speed) {
     rs_diag *d = rs_diag_alloc();
     rs_model *m = rs_model_build_1d(&s, RS_MODEL_BAR, 16, RS_MASS_CONSISTENT, d);
     double wc;
-    ck_assert_int_eq(rs_curve_critical_speed(m, rs_spring_critical_speed(&s), &wc, d), RS_OK);
+    ck_assert_int_eq(rs_model_critical_speed(m, rs_spring_critical_speed(&s), &wc, d), RS_OK);
     rs_curve *c = rs_curve_alloc(2, 3, 2);
     c->length[0] = 30e-3;
     c->length[1] = 34e-3;

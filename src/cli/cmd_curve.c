@@ -203,7 +203,7 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d) {
         goto done;
     }
     double t0 = now(), omega_c_fe;
-    status = rs_curve_critical_speed(m, rs_spring_critical_speed(s), &omega_c_fe, d);
+    status = rs_model_critical_speed(m, rs_spring_critical_speed(s), &omega_c_fe, d);
     if (status != RS_OK) goto done;
     double t_crit = now() - t0;
     /* the top speed: asked for, else the case's end speed + 5 %, else

@@ -183,6 +183,13 @@ int rs_cmd_verify(int argc, char **argv, rs_diag *d)
         status = rs_verify_run_opt(&c.spring, m, nl, c.n_speeds, c.speeds, c.n_offsets, c.offsets, mine,
                                    rs_cli_progress, "verify", d);
         if (status == RS_OK) rs_verify_print(stdout, &c, mine, per_model, elements);
+        double wc_fe = 0.0, wc = rs_spring_critical_speed(&c.spring);
+        if (status == RS_OK) status = rs_model_critical_speed(m, wc, &wc_fe, d);
+        if (status == RS_OK)
+            printf("  the %s model%s loses positive definiteness (its critical speed) at %.6g rpm; "
+                   "closed form %.6g rpm (%+.3f %%)\n", rs_model_kind_name(kinds[k]),
+                   kinds[k] == RS_MODEL_HELIX ? " (linear stiffness)" : "", wc_fe / RS_RPM, wc / RS_RPM,
+                   100 * (wc_fe - wc) / wc);
         if (status == RS_OK && kinds[k] == RS_MODEL_HELIX) {
             double rate;
             status = rs_verify_fe_rate(&c.spring, m, nl, &rate, d);

@@ -54,17 +54,7 @@ static inline size_t rs_curve_index(const rs_curve *c, int i, int j, int k) {
  * name c->source (or "curve") and setting.  RS_OK or RS_ERR_INPUT. */
 int rs_curve_check(const rs_curve *c, int values, rs_diag *d);
 
-/* ---- generation from an FE model -------------------------------------------
- * FE critical speed of m: the lowest omega at which K - omega^2 G stops being
- * positive definite on the free dofs (theory 2-3), found by bisection on the
- * CHOLMOD factorisation (one symbolic analysis, about 40 numeric ones) to
- * 1e-9 relative.  guess > 0 [rad/s] is a starting bracket (the closed-form
- * omega_c does).  Writes *omega_c [rad/s]: the smallest speed found not
- * positive definite.  RS_OK; RS_ERR_PHYSICS when m is not positive definite
- * at rest (unrestrained); RS_ERR_NUMERIC when no loss is found below 2^40
- * guess; RS_ERR_NOMEM. */
-int rs_curve_critical_speed(const rs_model *m, double guess, double *omega_c, rs_diag *d);
-
+/* ---- generation from an FE model ------------------------------------------- */
 /* Fill c->c_in and c->c_out from m on the axes already in c (theory 3: per
  * length, rs_model_set_precompression(m, L_0 - L') and one rs_model_sweep:
  * one factorisation per speed, the positions as right-hand sides).  The

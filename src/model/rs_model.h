@@ -83,6 +83,17 @@ int rs_model_sweep(const rs_model *m, int n_speed, const double *omega, int n_of
                    const double *z_a, rs_model_point *out, rs_progress_fn progress, void *ctx,
                    rs_diag *d);
 
+/* FE critical speed of m: the lowest omega at which K - omega^2 G stops being
+ * positive definite on the free dofs (theory 2-3), found by bisection on the
+ * CHOLMOD factorisation (one symbolic analysis, about 40 numeric ones) to
+ * 1e-9 relative.  guess > 0 [rad/s] is a starting bracket (the closed-form
+ * omega_c does).  Writes *omega_c [rad/s]: the smallest speed found not
+ * positive definite.  RS_OK; RS_ERR_PHYSICS when m is not positive definite
+ * at rest (unrestrained); RS_ERR_NUMERIC when no loss is found below 2^40
+ * guess; RS_ERR_NOMEM. */
+int rs_model_critical_speed(const rs_model *m, double guess, double *omega_c, rs_diag *d);
+
+
 /* Change the precompression to l [m] (installed length L_0 - l): the
  * prescribed axial displacement of the striking end's constraints becomes -l.
  * The stiffness and mass are unchanged (linear theory: the reference is the
