@@ -284,6 +284,18 @@ START_TEST(test_onset_design)
 }
 END_TEST
 
+/* A heavy inner spring centred on the negative side, stiffening with speed
+ * (C_a -> +inf as phi -> pi), and a tiny eccentricity that never overcomes it. */
+static void heavy_inner_spring(design *g)
+{
+    g->s2.mass = 0.2;
+    g->s2.mass_given = 1;
+    g->p.spring_2 = rs_trip_law_closed_form(&g->s2);
+    g->p.z2_in = -40e-3;
+    g->p.z2_out = -6e-3;
+    g->p.r_0 = 0.1e-3;
+}
+
 /* No onset below the critical speed: a heavy inner spring centred on the
  * negative side stiffens with speed (C_a -> +inf as phi -> pi) and a tiny
  * eccentricity never overcomes it. */
@@ -291,12 +303,7 @@ START_TEST(test_onset_none_below_critical)
 {
     design g;
     design_init(&g, 0.0, 0);
-    g.s2.mass = 0.2;
-    g.s2.mass_given = 1;
-    g.p.spring_2 = rs_trip_law_closed_form(&g.s2);
-    g.p.z2_in = -40e-3;
-    g.p.z2_out = -6e-3;
-    g.p.r_0 = 0.1e-3;
+    heavy_inner_spring(&g);
     rs_trip_static s;
     rs_diag *d = rs_diag_alloc();
     rs_trip_statics(&g.p, &s, d);
@@ -627,12 +634,7 @@ START_TEST(test_dynamic_critical)
 {
     design g;
     design_init(&g, 1000.0, 0);
-    g.s2.mass = 0.2;
-    g.s2.mass_given = 1;
-    g.p.spring_2 = rs_trip_law_closed_form(&g.s2);
-    g.p.z2_in = -40e-3;
-    g.p.z2_out = -6e-3;
-    g.p.r_0 = 0.1e-3;
+    heavy_inner_spring(&g);
     g.p.omega_0 = 0.5 * g.p.spring_2.omega_c;
     g.p.omega_end = 2.0 * g.p.spring_2.omega_c;
     rs_trip_result r;

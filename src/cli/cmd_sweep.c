@@ -81,12 +81,6 @@ static int parse_args(int argc, char **argv, sweep_args *a, rs_diag *d)
     return parse_set(a, d);
 }
 
-static void csv_cell(FILE *f, double v, int ok)
-{
-    char buf[40];
-    fprintf(f, ",%s", ok && isfinite(v) ? rs_fmt_g17(buf, sizeof buf, v) : "");
-}
-
 int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
 {
     sweep_args a;
@@ -143,9 +137,9 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
             if (csv_open) {
                 char buf[40];
                 fprintf(csv.f, "%s", rs_fmt_g17(buf, sizeof buf, x[i]));
-                csv_cell(csv.f, yo[i], 1);
-                csv_cell(csv.f, yp[i], 1);
-                csv_cell(csv.f, yd[i], 1);
+                rs_csv_num(csv.f, yo[i], 1);
+                rs_csv_num(csv.f, yp[i], 1);
+                rs_csv_num(csv.f, yd[i], 1);
                 fprintf(csv.f, ",\"%s\"\n", seq[i]);
                 fflush(csv.f);
             }

@@ -20,6 +20,8 @@ void rs_verify_print(FILE *f, const rs_case *c, const rs_verify_row *rows, int n
 /* The helix's static rate against the formula, and its differences from the
  * closed form with the formula rate, with its own rate and seated; lateral forces. */
 void rs_verify_print_helix(FILE *f, const rs_case *c, const rs_verify_row *rows, int n, double fe_rate);
+/* ",VALUE" with %.17g, or "," alone when !ok or VALUE is not finite. */
+void rs_csv_num(FILE *f, double x, int ok);
 /* Write rows as CSV (header: model,speed_rpm,z_a_m,z_h_m,fe_adjusting_N,
  * fe_striking_N,closed_adjusting_N,closed_striking_N,rel_diff_adjusting,
  * rel_diff_striking,centrifugal_N,note), %.17g numbers, atomically. */

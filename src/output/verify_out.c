@@ -84,7 +84,7 @@ void rs_verify_print_helix(FILE *f, const rs_case *c, const rs_verify_row *rows,
     }
 }
 
-static void csv_num(FILE *f, double x, int ok)
+void rs_csv_num(FILE *f, double x, int ok)
 {
     char buf[40];
     fprintf(f, ",%s", ok ? rs_fmt_g17(buf, sizeof buf, x) : "");
@@ -106,29 +106,29 @@ int rs_verify_write_csv(const char *path, const rs_verify_row *rows, int n, rs_d
         char buf[40];
         fprintf(o.f, "%s", rs_model_kind_name(r->model));
         fprintf(o.f, ",%s", rs_fmt_g17(buf, sizeof buf, r->omega / RS_RPM));
-        csv_num(o.f, r->z_a, 1);
-        csv_num(o.f, r->z_h, 1);
-        csv_num(o.f, r->fe_adjusting, fe);
-        csv_num(o.f, r->fe_striking, fe);
-        csv_num(o.f, r->closed_adjusting, cl);
-        csv_num(o.f, r->closed_striking, cl);
+        rs_csv_num(o.f, r->z_a, 1);
+        rs_csv_num(o.f, r->z_h, 1);
+        rs_csv_num(o.f, r->fe_adjusting, fe);
+        rs_csv_num(o.f, r->fe_striking, fe);
+        rs_csv_num(o.f, r->closed_adjusting, cl);
+        rs_csv_num(o.f, r->closed_striking, cl);
         double da = rs_verify_rel_diff(r->fe_adjusting, r->closed_adjusting, fe, cl);
         double dh = rs_verify_rel_diff(r->fe_striking, r->closed_striking, fe, cl);
-        csv_num(o.f, da, isfinite(da));
-        csv_num(o.f, dh, isfinite(dh));
-        csv_num(o.f, r->centrifugal, fe);
-        csv_num(o.f, r->closed_fe_rate_adjusting, cl && isfinite(r->closed_fe_rate_adjusting));
-        csv_num(o.f, r->closed_fe_rate_striking, cl && isfinite(r->closed_fe_rate_striking));
-        csv_num(o.f, r->seated_adjusting, isfinite(r->seated_adjusting));
-        csv_num(o.f, r->seated_striking, isfinite(r->seated_striking));
+        rs_csv_num(o.f, da, isfinite(da));
+        rs_csv_num(o.f, dh, isfinite(dh));
+        rs_csv_num(o.f, r->centrifugal, fe);
+        rs_csv_num(o.f, r->closed_fe_rate_adjusting, cl && isfinite(r->closed_fe_rate_adjusting));
+        rs_csv_num(o.f, r->closed_fe_rate_striking, cl && isfinite(r->closed_fe_rate_striking));
+        rs_csv_num(o.f, r->seated_adjusting, isfinite(r->seated_adjusting));
+        rs_csv_num(o.f, r->seated_striking, isfinite(r->seated_striking));
         const rs_end_load *ends[2] = {&r->fe_adjusting_load, &r->fe_striking_load};
         for (int e = 0; e < 2; e++) {
-            csv_num(o.f, ends[e]->force[0], fe);
-            csv_num(o.f, ends[e]->force[1], fe);
+            rs_csv_num(o.f, ends[e]->force[0], fe);
+            rs_csv_num(o.f, ends[e]->force[1], fe);
         }
         for (int e = 0; e < 2; e++) {
-            csv_num(o.f, ends[e]->moment[0], fe);
-            csv_num(o.f, ends[e]->moment[1], fe);
+            rs_csv_num(o.f, ends[e]->moment[0], fe);
+            rs_csv_num(o.f, ends[e]->moment[1], fe);
         }
         /* the note is free text: quote it, doubling any quote */
         fputs(",\"", o.f);
