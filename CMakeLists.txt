@@ -33,7 +33,8 @@ endif()
 # ---- third-party libraries ----------------------------------------------------
 # SUNDIALS ships a CMake config; Check and libconfig ship pkg-config files;
 # SuiteSparse 5.12 ships neither, so CHOLMOD is found by header and library.
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
+  sunmatrixsparse sunlinsolklu)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CHECK     REQUIRED IMPORTED_TARGET check)
 pkg_check_modules(LIBCONFIG REQUIRED IMPORTED_TARGET libconfig)
@@ -98,6 +99,11 @@ rs_link(modes PkgConfig::ARPACK)
 rs_module(trip    DEPS rs_formula rs_util)
 rs_link(trip SUNDIALS::cvode SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+# src/dyn: flexible springs in the trip (CVODE BDF; the Newton systems on
+# SUNMatrix_Sparse with SUNLinSol_KLU; LAPACK for the small eigenproblems)
+rs_module(dyn     DEPS rs_util)
+rs_link(dyn SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
+  LAPACK::LAPACK)
 rs_module(case    DEPS rs_material rs_trip rs_model rs_geom rs_formula rs_util PkgConfig::LIBCONFIG)
 rs_module(curve DEPS rs_csv rs_model rs_trip rs_formula rs_util OpenMP::OpenMP_C)
 rs_module(export  DEPS rs_geom rs_formula rs_util)
@@ -105,7 +111,7 @@ rs_module(output  DEPS rs_design rs_csv rs_case rs_modes rs_model rs_util)
 target_compile_definitions(rs_output PUBLIC RS_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 
 add_library(rotspring_core INTERFACE)
-target_link_libraries(rotspring_core INTERFACE rs_export rs_output rs_case rs_curve rs_trip rs_modes rs_model rs_solve
+target_link_libraries(rotspring_core INTERFACE rs_export rs_output rs_case rs_curve rs_dyn rs_trip rs_modes rs_model rs_solve
   rs_design rs_material rs_elem rs_geom rs_formula rs_csv rs_util)
 
 file(GLOB cli_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c")

@@ -1,0 +1,317 @@
+/* dyn.c: the flexible system on CVODE BDF: checks, static start, integration, energy, seat forces */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvode/cvode.h>
+#include <sunlinsol/sunlinsol_klu.h>
+
+#include "dyn_impl.h"
+
+double rs_dyn_surge_omega(const rs_dyn_spring *sp) { return RS_PI * sqrt(sp->rate / sp->mass); }
+
+static int place_ok(const rs_dyn_place *pl, int n_q)
+{
+    if (pl->n < 0 || pl->n > 2 || !isfinite(pl->z0)) return 0;
+    for (int a = 0; a < pl->n; a++)
+        if (pl->q[a] < 0 || pl->q[a] >= n_q) return 0;
+    return 1;
+}
+
+static int check(const rs_dyn_params *p, rs_diag *d)
+{
+    int bad = 0;
+#define BAD(...) (rs_diag_error(d, NULL, 0, __VA_ARGS__), bad = 1)
+    if (p->n_q < 1 || p->n_q > RS_DYN_MAX_Q) BAD("dyn.n_q", "must be 1..%d (got %d)", RS_DYN_MAX_Q, p->n_q);
+    if (p->n_bodies < 0 || p->n_bodies > RS_DYN_MAX_BODIES) BAD("dyn.n_bodies", "must be 0..%d", RS_DYN_MAX_BODIES);
+    if (p->n_springs < 0 || p->n_springs > RS_DYN_MAX_SPRINGS) BAD("dyn.n_springs", "must be 0..%d", RS_DYN_MAX_SPRINGS);
+    if (bad) return RS_ERR_INPUT;
+    for (int b = 0; b < p->n_bodies; b++) {
+        const rs_dyn_body *bd = &p->body[b];
+        if (!(bd->mass > 0.0) || !isfinite(bd->mass)) BAD("dyn.body.mass", "must be > 0 (body %d)", b);
+        if (!(bd->buoyancy >= 0.0 && bd->buoyancy <= 1.0)) BAD("dyn.body.buoyancy", "must be in [0, 1]");
+        if (!place_ok(&bd->at, p->n_q)) BAD("dyn.body.at", "bad place (body %d)", b);
+    }
+    for (int i = 0; i < p->n_springs; i++) {
+        const rs_dyn_spring *sp = &p->spring[i];
+        if (!(sp->rate > 0.0) || !isfinite(sp->rate)) BAD("flexible.rate", "must be > 0 (spring %d)", i);
+        if (!(sp->mass > 0.0) || !isfinite(sp->mass)) BAD("flexible.mass", "must be > 0 (spring %d)", i);
+        if (!(sp->free_length > 0.0) || !isfinite(sp->free_length))
+            BAD("flexible.free_length", "must be > 0 (spring %d)", i);
+        if (sp->elements < 2 || sp->elements > RS_DYN_MAX_ELEMENTS)
+            BAD("flexible.elements", "must be 2..%d (got %d)", RS_DYN_MAX_ELEMENTS, sp->elements);
+        if (!(sp->damping_ratio >= 0.0 && sp->damping_ratio < 1.0))
+            BAD("flexible.damping_ratio", "must be in [0, 1) (got %g)", sp->damping_ratio);
+        if (!(sp->buoyancy >= 0.0 && sp->buoyancy <= 1.0)) BAD("flexible.buoyancy", "must be in [0, 1]");
+        if (!place_ok(&sp->in, p->n_q) || !place_ok(&sp->out, p->n_q)) BAD("flexible.ends", "bad place (spring %d)", i);
+    }
+    if (!isfinite(p->omega_0) || p->omega_0 < 0.0) BAD("spindle.start", "must be >= 0");
+    if (!isfinite(p->beta) || p->beta < 0.0) BAD("spindle.acceleration", "must be >= 0");
+    if (!isfinite(p->axis_offset) || !isfinite(p->g_along)) BAD("environment", "offset and gravity must be finite");
+    if (!(p->rtol >= 0.0 && p->rtol < 1e-2)) BAD("simulation.rtol", "must be in (0, 1e-2)");
+#undef BAD
+    return bad ? RS_ERR_INPUT : RS_OK;
+}
+
+static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+    rs_dyn *s = user;
+    int n = s->n;
+    const double *x = N_VGetArrayPointer(y), *v = x + n;
+    double *xd = N_VGetArrayPointer(ydot), *a = xd + n;
+    dyn_forces(s, t, x, v, s->f);
+    for (int j = 0; j < s->p.n_q; j++)
+        if (s->locked[j]) s->f[j] = 0.0;
+    double *w = N_VGetArrayPointer(s->work);
+    memcpy(w, s->f, (size_t)n * sizeof *w);
+    if (SUNLinSolSolve(s->Mls, s->Mmat, s->work, s->work, 0.0) != SUNLS_SUCCESS) return -1;
+    for (int j = 0; j < n; j++) {
+        int lk = j < s->p.n_q && s->locked[j];
+        xd[j] = lk ? 0.0 : v[j];
+        a[j] = lk ? 0.0 : w[j];
+        if (!isfinite(a[j])) return 1;
+    }
+    return 0;
+}
+
+int rs_dyn_size(const rs_dyn *s) { return s->n; }
+
+void rs_dyn_lock(rs_dyn *s, int j, int locked)
+{
+    if (j >= 0 && j < s->p.n_q) s->locked[j] = locked != 0;
+}
+
+rs_dyn *rs_dyn_alloc(const rs_dyn_params *p, rs_diag *d)
+{
+    if (check(p, d) != RS_OK) return NULL;
+    rs_dyn *s = calloc(1, sizeof *s);
+    if (!s) {
+        rs_diag_error(d, NULL, 0, "flexible", "out of memory");
+        return NULL;
+    }
+    s->p = *p;
+    s->d = d;
+    if (s->p.rtol == 0.0) s->p.rtol = 1e-8;
+    s->n = p->n_q;
+    double lref = INFINITY, wref = 0.0;
+    for (int i = 0; i < p->n_springs; i++) {
+        const rs_dyn_spring *sp = &p->spring[i];
+        s->base[i] = s->n;
+        s->n += sp->elements - 1;
+        double w1 = rs_dyn_surge_omega(sp);
+        s->alpha[i] = 2.0 * sp->damping_ratio / w1;
+        lref = fmin(lref, sp->free_length);
+        wref = fmax(wref, w1);
+    }
+    if (!isfinite(lref)) lref = 1e-3;
+    if (!(wref > 0.0)) wref = 1.0;
+    int n = s->n;
+    if (dyn_assemble(s) != RS_OK) goto nomem;
+    if (SUNContext_Create(NULL, &s->sun) != 0) goto nomem;
+    if (!(s->y = N_VNew_Serial(2 * n, s->sun)) || !(s->atol = N_VNew_Serial(2 * n, s->sun)) ||
+        !(s->work = N_VNew_Serial(n, s->sun)))
+        goto nomem;
+    s->f = calloc((size_t)n, sizeof *s->f);
+    s->r = calloc((size_t)n, sizeof *s->r);
+    if (!s->f || !s->r) goto nomem;
+    if (!(s->Mmat = SUNSparseMatrix(n, n, s->A.nnz, CSC_MAT, s->sun)) ||
+        !(s->Smat = SUNSparseMatrix(n, n, s->A.nnz, CSC_MAT, s->sun)) ||
+        !(s->Mls = SUNLinSol_KLU(s->work, s->Mmat, s->sun)) ||
+        !(s->Sls = SUNLinSol_KLU(s->work, s->Smat, s->sun)) || !(s->newton = dyn_newton_solver(s)))
+        goto nomem;
+    /* absolute tolerances: positions to rtol of the shortest spring, velocities
+     * to that over the fastest surge period */
+    double *at = N_VGetArrayPointer(s->atol);
+    for (int j = 0; j < n; j++) {
+        at[j] = s->p.rtol * lref;
+        at[n + j] = s->p.rtol * lref * wref;
+    }
+    N_VConst(0.0, s->y);
+    if (!(s->cv = CVodeCreate(CV_BDF, s->sun))) goto nomem;
+    if (CVodeInit(s->cv, rhs, 0.0, s->y) != CV_SUCCESS || CVodeSetUserData(s->cv, s) != CV_SUCCESS ||
+        CVodeSVtolerances(s->cv, s->p.rtol, s->atol) != CV_SUCCESS ||
+        CVodeSetLinearSolver(s->cv, s->newton, NULL) != CV_SUCCESS ||
+        CVodeSetMaxNumSteps(s->cv, 1000000) != CV_SUCCESS) {
+        rs_diag_error(d, NULL, 0, "flexible", "CVODE setup failed");
+        rs_dyn_free(s);
+        return NULL;
+    }
+    return s;
+nomem:
+    rs_diag_error(d, NULL, 0, "flexible", "out of memory building the flexible system");
+    rs_dyn_free(s);
+    return NULL;
+}
+
+void rs_dyn_free(rs_dyn *s)
+{
+    if (!s) return;
+    if (s->cv) CVodeFree(&s->cv);
+    if (s->newton) SUNLinSolFree(s->newton);
+    if (s->Mls) SUNLinSolFree(s->Mls);
+    if (s->Sls) SUNLinSolFree(s->Sls);
+    if (s->Mmat) SUNMatDestroy(s->Mmat);
+    if (s->Smat) SUNMatDestroy(s->Smat);
+    if (s->y) N_VDestroy(s->y);
+    if (s->atol) N_VDestroy(s->atol);
+    if (s->work) N_VDestroy(s->work);
+    if (s->sun) SUNContext_Free(&s->sun);
+    dyn_csc_free(&s->A);
+    free(s->f);
+    free(s->r);
+    free(s);
+}
+
+int rs_dyn_start(rs_dyn *s, double t, const double *q, const double *v)
+{
+    int n = s->n, nq = s->p.n_q;
+    double *x = N_VGetArrayPointer(s->y), *xv = x + n;
+    double w = dyn_omega(s, t);
+    for (int i = 0; i < s->p.n_springs; i++)
+        if (w >= rs_dyn_surge_omega(&s->p.spring[i]) / sqrt(s->p.spring[i].buoyancy == 0.0 ? 1.0 : s->p.spring[i].buoyancy)) {
+            rs_diag_error(s->d, NULL, 0, "flexible", "spring %d is at or past its critical speed at %.6g rad/s", i, w);
+            return RS_ERR_PHYSICS;
+        }
+    memset(x, 0, 2 * (size_t)n * sizeof *x);
+    for (int j = 0; j < nq; j++) {
+        x[j] = q[j];
+        xv[j] = v ? v[j] : 0.0;
+    }
+    /* interior nodes: start on the straight line between the ends, then one
+     * exact Newton step to the rotating-frame equilibrium (the forces are
+     * linear in the positions): (K - w^2 Mc)_nodes dx = F_nodes */
+    for (int i = 0; i < s->p.n_springs; i++) {
+        int ne = s->p.spring[i].elements;
+        double za, zb;
+        dyn_node(s, i, 0, x, NULL, &za, NULL);
+        dyn_node(s, i, ne, x, NULL, &zb, NULL);
+        for (int k = 1; k < ne; k++) x[s->base[i] + k - 1] = za + (zb - za) * k / ne;
+    }
+    int saved[RS_DYN_MAX_Q];
+    memcpy(saved, s->locked, sizeof saved);
+    for (int j = 0; j < nq; j++) s->locked[j] = 1; /* the bodies held where q puts them */
+    dyn_fill(s, s->Smat, 0.0, -w * w, 1.0, 0.0);
+    memset(s->r, 0, (size_t)n * sizeof *s->r);
+    dyn_forces(s, t, x, s->r, s->f); /* velocities zero: s->r is all zeros */
+    double *rh = N_VGetArrayPointer(s->work);
+    for (int j = 0; j < n; j++) rh[j] = j < nq ? 0.0 : s->f[j];
+    int st = SUNLinSolSetup(s->Sls, s->Smat);
+    if (st == SUNLS_SUCCESS) st = SUNLinSolSolve(s->Sls, s->Smat, s->work, s->work, 0.0);
+    memcpy(s->locked, saved, sizeof saved);
+    if (st != SUNLS_SUCCESS) {
+        rs_diag_error(s->d, NULL, 0, "flexible", "no static equilibrium of the springs at %.6g rad/s", w);
+        return RS_ERR_PHYSICS;
+    }
+    for (int j = nq; j < n; j++) x[j] += rh[j];
+    /* the mass matrix of this lock pattern, factored once for every rhs */
+    dyn_fill(s, s->Mmat, 1.0, 0.0, 0.0, 0.0);
+    if (SUNLinSolSetup(s->Mls, s->Mmat) != SUNLS_SUCCESS) {
+        rs_diag_error(s->d, NULL, 0, "flexible", "singular mass matrix");
+        return RS_ERR_NUMERIC;
+    }
+    s->t = t;
+    if (CVodeReInit(s->cv, t, s->y) != CV_SUCCESS) return RS_ERR_NUMERIC;
+    return RS_OK;
+}
+
+int rs_dyn_advance(rs_dyn *s, double t_out)
+{
+    double t;
+    int flag = CVode(s->cv, t_out, s->y, &t, CV_NORMAL);
+    s->t = t;
+    if (flag < 0) {
+        rs_diag_error(s->d, NULL, 0, "flexible", "CVODE failed at t = %.6g s (flag %d)", t, flag);
+        return RS_ERR_NUMERIC;
+    }
+    return RS_OK;
+}
+
+double rs_dyn_state(const rs_dyn *s, double *x, double *v)
+{
+    const double *y = N_VGetArrayPointer(s->y);
+    if (x) memcpy(x, y, (size_t)s->n * sizeof *x);
+    if (v) memcpy(v, y + s->n, (size_t)s->n * sizeof *v);
+    return s->t;
+}
+
+double rs_dyn_energy(const rs_dyn *s)
+{
+    const rs_dyn_params *p = &s->p;
+    int n = s->n;
+    const double *x = N_VGetArrayPointer(s->y), *v = x + n;
+    double w = dyn_omega(s, s->t), w2 = w * w, e = p->axis_offset, g = p->g_along;
+    double *mv = s->r;
+    dyn_matvec(&s->A, 1.0, 0.0, 0.0, 0.0, v, NULL, mv);
+    double h = 0.0;
+    for (int j = 0; j < n; j++) h += 0.5 * v[j] * mv[j];
+    for (int b = 0; b < p->n_bodies; b++) {
+        const rs_dyn_body *bd = &p->body[b];
+        double r = bd->at.z0, bb = bd->buoyancy == 0.0 ? 1.0 : bd->buoyancy;
+        for (int a = 0; a < bd->at.n; a++) r += x[bd->at.q[a]];
+        h -= bd->mass * bb * (0.5 * w2 * (r + e) * (r + e) + g * r);
+    }
+    for (int i = 0; i < p->n_springs; i++) {
+        const rs_dyn_spring *sp = &p->spring[i];
+        int ne = sp->elements;
+        double ke = sp->rate * ne, h0 = sp->free_length / ne, me = sp->mass / ne;
+        double bs = sp->buoyancy == 0.0 ? 1.0 : sp->buoyancy;
+        for (int el = 0; el < ne; el++) {
+            double za, zb;
+            dyn_node(s, i, el, x, NULL, &za, NULL);
+            dyn_node(s, i, el + 1, x, NULL, &zb, NULL);
+            double ra = za + e, rb = zb + e, dl = zb - za - h0;
+            h += 0.5 * ke * dl * dl;
+            h -= 0.5 * w2 * bs * me * (ra * ra + ra * rb + rb * rb) / 3.0;
+            h -= g * bs * me * 0.5 * (za + zb);
+        }
+    }
+    return h;
+}
+
+void rs_dyn_seat_forces(const rs_dyn *s, int i, double *c_in, double *c_out)
+{
+    const rs_dyn_spring *sp = &s->p.spring[i];
+    int n = s->n, ne = sp->elements;
+    N_Vector yd = N_VClone(s->y);
+    if (!yd) {
+        *c_in = *c_out = NAN;
+        return;
+    }
+    rhs(s->t, s->y, yd, (void *)s);
+    const double *x = N_VGetArrayPointer(s->y), *v = x + n, *acc = N_VGetArrayPointer(yd) + n;
+    double w = dyn_omega(s, s->t), w2 = w * w, e = s->p.axis_offset, g = s->p.g_along;
+    double ke = sp->rate * ne, h0 = sp->free_length / ne, me = sp->mass / ne, ce = s->alpha[i] * ke;
+    double bs = sp->buoyancy == 0.0 ? 1.0 : sp->buoyancy;
+    for (int end = 0; end < 2; end++) {
+        int k0 = end == 0 ? 0 : ne - 1; /* the end element */
+        double za, zb, va, vb, aa, ab;
+        dyn_node(s, i, k0, x, v, &za, &va);
+        dyn_node(s, i, k0 + 1, x, v, &zb, &vb);
+        dyn_node(s, i, k0, acc, NULL, &aa, NULL);
+        dyn_node(s, i, k0 + 1, acc, NULL, &ab, NULL);
+        /* accelerations of the places: without their constant z0 */
+        if (k0 == 0) aa -= sp->in.z0;
+        if (k0 + 1 == ne) ab -= sp->out.z0;
+        double tension = ke * (zb - za - h0) + ce * (vb - va);
+        if (end == 0) { /* node 0: me (aa/3 + ab/6) = cent + tension + R, c_in = R */
+            double cent = me * bs * (w2 * ((za + e) / 3.0 + (zb + e) / 6.0) + g / 2.0);
+            *c_in = me * (aa / 3.0 + ab / 6.0) - cent - tension;
+        } else { /* node n: me (aa/6 + ab/3) = cent - tension - c_out */
+            double cent = me * bs * (w2 * ((za + e) / 6.0 + (zb + e) / 3.0) + g / 2.0);
+            *c_out = cent - tension - me * (aa / 6.0 + ab / 3.0);
+        }
+    }
+    N_VDestroy(yd);
+}
+
+void rs_dyn_get_stats(const rs_dyn *s, rs_dyn_stats *st)
+{
+    memset(st, 0, sizeof *st);
+    CVodeGetNumSteps(s->cv, &st->steps);
+    CVodeGetNumRhsEvals(s->cv, &st->rhs_evals);
+    CVodeGetNumNonlinSolvIters(s->cv, &st->newton_iters);
+    CVodeGetNumNonlinSolvConvFails(s->cv, &st->newton_fails);
+    CVodeGetNumErrTestFails(s->cv, &st->error_fails);
+    st->lin_setups = s->n_setups;
+}

@@ -1,0 +1,121 @@
+/* rs_dyn.h: flexible springs as bodies in the rotating frame: 1D bar FE, CVODE BDF with KLU */
+/* SPDX-License-Identifier: MIT */
+#ifndef RS_DYN_H
+#define RS_DYN_H
+
+#include "rs_util.h"
+
+/* Conventions (docs/trip.md section 13).  SI throughout.  z is the radial
+ * coordinate along the hole, from the shaft axis, outward positive, in the
+ * frame turning at omega(t) = omega_0 + beta t.
+ *
+ * A system is a few rigid bodies moving along the hole and bar springs
+ * between them.  The generalised coordinates are n_q body coordinates q_j
+ * (for the trip bolt q1, q2 as in rs_trip.h) followed by the absolute
+ * positions of every spring's interior nodes.  A body's radius and a
+ * spring end's position are a constant plus a sum of up to two body
+ * coordinates (the inner plunger is at r_0 + q1 + q2).
+ *
+ * Each spring is a bar of n two-node elements over its free length L_0:
+ * element stiffness n k, consistent mass m_s/(6 n) [2 1; 1 2].  Its own
+ * centrifugal load is omega^2 b M (z + e) at the CURRENT node positions z
+ * (b = 1 - rho_f/rho_wire, e the axis offset), so its Jacobian
+ * -omega^2 b M is the spin softening.  The precompression is what the end
+ * positions impose.  Damping is stiffness-proportional, C = a K with
+ * a = 2 zeta / omega_1, omega_1 = pi sqrt(k/m_s) the first surge mode of the
+ * spring between fixed seats, so that mode has damping ratio zeta.
+ *
+ * The ends are attached to their bodies (bilateral) in this version; the
+ * seat forces are returned so that a caller can see a lift-off (a negative
+ * compressive force).  Unilateral seats are not implemented yet. */
+
+#define RS_DYN_MAX_Q 4       /* body coordinates */
+#define RS_DYN_MAX_BODIES 4
+#define RS_DYN_MAX_SPRINGS 4
+#define RS_DYN_MAX_ELEMENTS 4096
+
+/* Position = z0 + sum of the listed body coordinates [m]. */
+typedef struct rs_dyn_place {
+    double z0;
+    int n;      /* 0 (fixed), 1 or 2 */
+    int q[2];   /* body coordinate indices */
+} rs_dyn_place;
+
+typedef struct rs_dyn_body {
+    double mass;      /* [kg] */
+    double buoyancy;  /* factor on its centrifugal and gravity loads; 0 means 1 */
+    rs_dyn_place at;  /* its centre of mass */
+} rs_dyn_body;
+
+typedef struct rs_dyn_spring {
+    double rate;          /* k [N/m] */
+    double mass;          /* m_s [kg] */
+    double free_length;   /* L_0 [m] */
+    int elements;         /* n >= 2 */
+    double buoyancy;      /* 0 means 1 */
+    double damping_ratio; /* zeta at the first surge mode, >= 0 */
+    rs_dyn_place in;      /* inward end (lower z): its node 0 */
+    rs_dyn_place out;     /* outward end: its node n */
+} rs_dyn_spring;
+
+typedef struct rs_dyn_params {
+    int n_q;                                /* body coordinates, 1..RS_DYN_MAX_Q */
+    int n_bodies;
+    rs_dyn_body body[RS_DYN_MAX_BODIES];
+    int n_springs;
+    rs_dyn_spring spring[RS_DYN_MAX_SPRINGS];
+    double omega_0, beta;                   /* spindle [rad/s], [rad/s^2] */
+    double axis_offset;                     /* e: every radius is z + e [m] */
+    double g_along;                         /* gravity along the hole, constant [m/s^2] */
+    double rtol;                            /* CVODE relative tolerance; 0 = 1e-8 */
+} rs_dyn_params;
+
+typedef struct rs_dyn rs_dyn;
+
+/* Check p (messages name the field), assemble the sparse matrices and
+ * create the CVODE BDF workspace.  NULL + message on failure. */
+rs_dyn *rs_dyn_alloc(const rs_dyn_params *p, rs_diag *d);
+void rs_dyn_free(rs_dyn *s); /* accepts NULL */
+
+/* Number of generalised coordinates (n_q + interior nodes). */
+int rs_dyn_size(const rs_dyn *s);
+/* Lock or free body coordinate j: a locked one has zero velocity and
+ * acceleration (a plunger on its seat).  Takes effect at the next start. */
+void rs_dyn_lock(rs_dyn *s, int j, int locked);
+
+/* Start at time t with the body coordinates q[n_q] and velocities v[n_q];
+ * the interior nodes at their static equilibrium in the rotating frame
+ * at omega(t) with the ends where q puts them, at rest.  RS_OK,
+ * RS_ERR_PHYSICS when a spring has no stable equilibrium there (at or past
+ * its critical speed), RS_ERR_NUMERIC. */
+int rs_dyn_start(rs_dyn *s, double t, const double *q, const double *v);
+/* Integrate to t_out (CVODE normal mode).  RS_OK or RS_ERR_NUMERIC. */
+int rs_dyn_advance(rs_dyn *s, double t_out);
+/* Current state: time, coordinates x[size], velocities v[size] (NULL to skip). */
+double rs_dyn_state(const rs_dyn *s, double *x, double *v);
+
+/* Jacobi integral of the current state, conserved at constant speed
+ * without damping:  H = T + V_elastic - 1/2 omega^2 sum b m (z + e)^2
+ * - g sum b m z  (the sums over the bodies and, with the consistent mass,
+ * the springs) [J]. */
+double rs_dyn_energy(const rs_dyn *s);
+/* Compressive seat forces of spring i at the current state [N]: the force
+ * its inward end node pushes its seat with (toward -z) and its outward end
+ * (toward +z), from the end nodes' equations of motion (inertia included). */
+void rs_dyn_seat_forces(const rs_dyn *s, int i, double *c_in, double *c_out);
+
+typedef struct rs_dyn_stats {
+    long steps, rhs_evals, newton_iters, newton_fails, lin_setups, error_fails;
+} rs_dyn_stats;
+void rs_dyn_get_stats(const rs_dyn *s, rs_dyn_stats *st);
+
+/* Lowest natural frequency [rad/s] of the system at rest (omega = 0, all
+ * body coordinates free, damping off): the generalised eigenproblem
+ * K phi = w^2 M phi of the assembled matrices, solved densely (LAPACK
+ * dsygv; for the small systems of the tests and the surge output). */
+int rs_dyn_fundamental(const rs_dyn *s, double *omega_1);
+
+/* The first surge frequency of a spring between fixed seats, pi sqrt(k/m_s) [rad/s]. */
+double rs_dyn_surge_omega(const rs_dyn_spring *sp);
+
+#endif /* RS_DYN_H */
