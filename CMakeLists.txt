@@ -101,7 +101,7 @@ rs_link(trip SUNDIALS::cvode SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 # src/dyn: flexible springs in the trip (CVODE BDF; the Newton systems on
 # SUNMatrix_Sparse with SUNLinSol_KLU; LAPACK for the small eigenproblems)
-rs_module(dyn     DEPS rs_util)
+rs_module(dyn     DEPS rs_trip rs_formula rs_util)
 rs_link(dyn SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
   LAPACK::LAPACK)
 rs_module(case    DEPS rs_material rs_trip rs_model rs_geom rs_formula rs_util PkgConfig::LIBCONFIG)

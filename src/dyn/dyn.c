@@ -54,25 +54,129 @@ static int check(const rs_dyn_params *p, rs_diag *d)
     return bad ? RS_ERR_INPUT : RS_OK;
 }
 
+/* a[n] from the forces at (t, x, v) with the current locks; the forces stay in s->f */
+static int accel(rs_dyn *s, double t, const double *x, const double *v, double *a)
+{
+    int n = s->n;
+    dyn_forces(s, t, x, v, s->f);
+    if (s->extra) s->extra(s->extra_ctx, t, x, v, s->f);
+    double *w = N_VGetArrayPointer(s->work);
+    for (int j = 0; j < n; j++) w[j] = j < s->p.n_q && s->locked[j] ? 0.0 : s->f[j];
+    if (SUNLinSolSolve(s->Mls, s->Mmat, s->work, s->work, 0.0) != SUNLS_SUCCESS) return -1;
+    for (int j = 0; j < n; j++) {
+        a[j] = j < s->p.n_q && s->locked[j] ? 0.0 : w[j];
+        if (!isfinite(a[j])) return 1;
+    }
+    return 0;
+}
+
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
     rs_dyn *s = user;
     int n = s->n;
     const double *x = N_VGetArrayPointer(y), *v = x + n;
-    double *xd = N_VGetArrayPointer(ydot), *a = xd + n;
-    dyn_forces(s, t, x, v, s->f);
-    for (int j = 0; j < s->p.n_q; j++)
-        if (s->locked[j]) s->f[j] = 0.0;
-    double *w = N_VGetArrayPointer(s->work);
-    memcpy(w, s->f, (size_t)n * sizeof *w);
-    if (SUNLinSolSolve(s->Mls, s->Mmat, s->work, s->work, 0.0) != SUNLS_SUCCESS) return -1;
-    for (int j = 0; j < n; j++) {
-        int lk = j < s->p.n_q && s->locked[j];
-        xd[j] = lk ? 0.0 : v[j];
-        a[j] = lk ? 0.0 : w[j];
-        if (!isfinite(a[j])) return 1;
-    }
+    double *xd = N_VGetArrayPointer(ydot);
+    int st = accel(s, t, x, v, xd + n);
+    if (st != 0) return st;
+    for (int j = 0; j < n; j++) xd[j] = j < s->p.n_q && s->locked[j] ? 0.0 : v[j];
     return 0;
+}
+
+int rs_dyn_accel(rs_dyn *s, double t, const double *x, const double *v, double *a, double *lambda)
+{
+    if (accel(s, t, x, v, a) != 0) return RS_ERR_NUMERIC;
+    /* lambda_j = (M a)_j - F_j on the locked rows */
+    dyn_matvec(&s->A, 1.0, 0.0, 0.0, 0.0, a, NULL, s->r);
+    for (int j = 0; j < s->p.n_q; j++) lambda[j] = s->locked[j] ? s->r[j] - s->f[j] : 0.0;
+    return RS_OK;
+}
+
+void rs_dyn_set_extra(rs_dyn *s, rs_dyn_extra_fn fn, void *ctx)
+{
+    s->extra = fn;
+    s->extra_ctx = ctx;
+}
+
+static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *user)
+{
+    rs_dyn *s = user;
+    const double *x = N_VGetArrayPointer(y);
+    return s->rootfn(s->root_ctx, t, x, x + s->n, g) == RS_OK ? 0 : -1;
+}
+
+int rs_dyn_set_roots(rs_dyn *s, int nroot, rs_dyn_root_fn fn, void *ctx)
+{
+    s->rootfn = fn;
+    s->root_ctx = ctx;
+    s->nroot = nroot;
+    int dir[64];
+    if (nroot > 64) return RS_ERR_INPUT;
+    for (int i = 0; i < nroot; i++) dir[i] = -1;
+    if (CVodeRootInit(s->cv, nroot, roots) != CV_SUCCESS || CVodeSetRootDirection(s->cv, dir) != CV_SUCCESS ||
+        CVodeSetNoInactiveRootWarn(s->cv) != CV_SUCCESS)
+        return RS_ERR_NUMERIC;
+    return RS_OK;
+}
+
+static int refactor_mass(rs_dyn *s)
+{
+    dyn_fill(s, s->Mmat, 1.0, 0.0, 0.0, 0.0);
+    if (SUNLinSolSetup(s->Mls, s->Mmat) != SUNLS_SUCCESS) {
+        rs_diag_error(s->d, NULL, 0, "flexible", "singular mass matrix");
+        return RS_ERR_NUMERIC;
+    }
+    return RS_OK;
+}
+
+static void bank_counts(rs_dyn *s);
+
+int rs_dyn_restart(rs_dyn *s, double t, const double *x, const double *v)
+{
+    bank_counts(s);
+    double *y = N_VGetArrayPointer(s->y);
+    for (int j = 0; j < s->n; j++) {
+        int lk = j < s->p.n_q && s->locked[j];
+        y[j] = x[j];
+        y[s->n + j] = lk ? 0.0 : v[j];
+    }
+    if (refactor_mass(s) != RS_OK) return RS_ERR_NUMERIC;
+    s->t = t;
+    return CVodeReInit(s->cv, t, s->y) == CV_SUCCESS ? RS_OK : RS_ERR_NUMERIC;
+}
+
+int rs_dyn_step(rs_dyn *s, double t_stop, int *root, int *fired)
+{
+    double t;
+    *root = 0;
+    if (CVodeSetStopTime(s->cv, t_stop) != CV_SUCCESS) return RS_ERR_NUMERIC;
+    int flag = CVode(s->cv, t_stop, s->y, &t, CV_ONE_STEP);
+    s->t = t;
+    if (flag < 0) {
+        rs_diag_error(s->d, NULL, 0, "flexible", "CVODE failed at t = %.6g s (flag %d)", t, flag);
+        return RS_ERR_NUMERIC;
+    }
+    if (flag == CV_ROOT_RETURN) {
+        *root = 1;
+        CVodeGetRootInfo(s->cv, fired);
+    }
+    return RS_OK;
+}
+
+int rs_dyn_impulse_response(rs_dyn *s, int j, double *dv)
+{
+    int saved[RS_DYN_MAX_Q], st = RS_OK;
+    memcpy(saved, s->locked, sizeof saved);
+    memset(s->locked, 0, sizeof s->locked);
+    double *w = N_VGetArrayPointer(s->work);
+    if (refactor_mass(s) != RS_OK) st = RS_ERR_NUMERIC;
+    if (st == RS_OK) {
+        for (int k = 0; k < s->n; k++) w[k] = k == j ? 1.0 : 0.0;
+        if (SUNLinSolSolve(s->Mls, s->Mmat, s->work, s->work, 0.0) != SUNLS_SUCCESS) st = RS_ERR_NUMERIC;
+        memcpy(dv, w, (size_t)s->n * sizeof *dv);
+    }
+    memcpy(s->locked, saved, sizeof saved);
+    if (refactor_mass(s) != RS_OK) st = RS_ERR_NUMERIC;
+    return st;
 }
 
 int rs_dyn_size(const rs_dyn *s) { return s->n; }
@@ -110,7 +214,7 @@ rs_dyn *rs_dyn_alloc(const rs_dyn_params *p, rs_diag *d)
     if (dyn_assemble(s) != RS_OK) goto nomem;
     if (SUNContext_Create(NULL, &s->sun) != 0) goto nomem;
     if (!(s->y = N_VNew_Serial(2 * n, s->sun)) || !(s->atol = N_VNew_Serial(2 * n, s->sun)) ||
-        !(s->work = N_VNew_Serial(n, s->sun)))
+        !(s->work = N_VNew_Serial(n, s->sun)) || !(s->ydot = N_VNew_Serial(2 * n, s->sun)))
         goto nomem;
     s->f = calloc((size_t)n, sizeof *s->f);
     s->r = calloc((size_t)n, sizeof *s->r);
@@ -156,6 +260,7 @@ void rs_dyn_free(rs_dyn *s)
     if (s->y) N_VDestroy(s->y);
     if (s->atol) N_VDestroy(s->atol);
     if (s->work) N_VDestroy(s->work);
+    if (s->ydot) N_VDestroy(s->ydot);
     if (s->sun) SUNContext_Free(&s->sun);
     dyn_csc_free(&s->A);
     free(s->f);
@@ -205,12 +310,10 @@ int rs_dyn_start(rs_dyn *s, double t, const double *q, const double *v)
     }
     for (int j = nq; j < n; j++) x[j] += rh[j];
     /* the mass matrix of this lock pattern, factored once for every rhs */
-    dyn_fill(s, s->Mmat, 1.0, 0.0, 0.0, 0.0);
-    if (SUNLinSolSetup(s->Mls, s->Mmat) != SUNLS_SUCCESS) {
-        rs_diag_error(s->d, NULL, 0, "flexible", "singular mass matrix");
-        return RS_ERR_NUMERIC;
-    }
+    if (refactor_mass(s) != RS_OK) return RS_ERR_NUMERIC;
     s->t = t;
+    memset(&s->done, 0, sizeof s->done);
+    s->n_setups = 0;
     if (CVodeReInit(s->cv, t, s->y) != CV_SUCCESS) return RS_ERR_NUMERIC;
     return RS_OK;
 }
@@ -235,16 +338,21 @@ double rs_dyn_state(const rs_dyn *s, double *x, double *v)
     return s->t;
 }
 
+double rs_dyn_kinetic(const rs_dyn *s, const double *v)
+{
+    dyn_matvec(&s->A, 1.0, 0.0, 0.0, 0.0, v, NULL, s->r);
+    double h = 0.0;
+    for (int j = 0; j < s->n; j++) h += 0.5 * v[j] * s->r[j];
+    return h;
+}
+
 double rs_dyn_energy(const rs_dyn *s)
 {
     const rs_dyn_params *p = &s->p;
     int n = s->n;
     const double *x = N_VGetArrayPointer(s->y), *v = x + n;
     double w = dyn_omega(s, s->t), w2 = w * w, e = p->axis_offset, g = p->g_along;
-    double *mv = s->r;
-    dyn_matvec(&s->A, 1.0, 0.0, 0.0, 0.0, v, NULL, mv);
-    double h = 0.0;
-    for (int j = 0; j < n; j++) h += 0.5 * v[j] * mv[j];
+    double h = rs_dyn_kinetic(s, v);
     for (int b = 0; b < p->n_bodies; b++) {
         const rs_dyn_body *bd = &p->body[b];
         double r = bd->at.z0, bb = bd->buoyancy == 0.0 ? 1.0 : bd->buoyancy;
@@ -269,16 +377,12 @@ double rs_dyn_energy(const rs_dyn *s)
     return h;
 }
 
-void rs_dyn_seat_forces(const rs_dyn *s, int i, double *c_in, double *c_out)
+void rs_dyn_seat_forces(rs_dyn *s, int i, double *c_in, double *c_out)
 {
     const rs_dyn_spring *sp = &s->p.spring[i];
     int n = s->n, ne = sp->elements;
-    N_Vector yd = N_VClone(s->y);
-    if (!yd) {
-        *c_in = *c_out = NAN;
-        return;
-    }
-    rhs(s->t, s->y, yd, (void *)s);
+    N_Vector yd = s->ydot;
+    rhs(s->t, s->y, yd, s); /* the accelerations; a failure leaves them as they are */
     const double *x = N_VGetArrayPointer(s->y), *v = x + n, *acc = N_VGetArrayPointer(yd) + n;
     double w = dyn_omega(s, s->t), w2 = w * w, e = s->p.axis_offset, g = s->p.g_along;
     double ke = sp->rate * ne, h0 = sp->free_length / ne, me = sp->mass / ne, ce = s->alpha[i] * ke;
@@ -302,10 +406,10 @@ void rs_dyn_seat_forces(const rs_dyn *s, int i, double *c_in, double *c_out)
             *c_out = cent - tension - me * (aa / 6.0 + ab / 3.0);
         }
     }
-    N_VDestroy(yd);
 }
 
-void rs_dyn_get_stats(const rs_dyn *s, rs_dyn_stats *st)
+/* CVODE's counters since its last (re)initialisation */
+static void cvode_counts(const rs_dyn *s, rs_dyn_stats *st)
 {
     memset(st, 0, sizeof *st);
     CVodeGetNumSteps(s->cv, &st->steps);
@@ -313,5 +417,26 @@ void rs_dyn_get_stats(const rs_dyn *s, rs_dyn_stats *st)
     CVodeGetNumNonlinSolvIters(s->cv, &st->newton_iters);
     CVodeGetNumNonlinSolvConvFails(s->cv, &st->newton_fails);
     CVodeGetNumErrTestFails(s->cv, &st->error_fails);
+}
+
+static void bank_counts(rs_dyn *s)
+{
+    rs_dyn_stats c;
+    cvode_counts(s, &c);
+    s->done.steps += c.steps;
+    s->done.rhs_evals += c.rhs_evals;
+    s->done.newton_iters += c.newton_iters;
+    s->done.newton_fails += c.newton_fails;
+    s->done.error_fails += c.error_fails;
+}
+
+void rs_dyn_get_stats(const rs_dyn *s, rs_dyn_stats *st)
+{
+    cvode_counts(s, st);
+    st->steps += s->done.steps;
+    st->rhs_evals += s->done.rhs_evals;
+    st->newton_iters += s->done.newton_iters;
+    st->newton_fails += s->done.newton_fails;
+    st->error_fails += s->done.error_fails;
     st->lin_setups = s->n_setups;
 }

@@ -29,13 +29,19 @@ struct rs_dyn {
     dyn_csc A;
     SUNContext sun;
     void *cv;
-    N_Vector y, atol, work;              /* state (2n), tolerances (2n), n-vector */
+    N_Vector y, atol, work, ydot;        /* state (2n), tolerances (2n), n-vector, rates (2n) */
     SUNMatrix Mmat, Smat;                /* mass for the rhs, Newton matrix (reduced) */
     SUNLinearSolver Mls, Sls, newton;    /* KLU on each, and the embedded Newton solver */
     double *f, *r;                       /* n-vectors: forces, scratch */
     double t;                            /* time of the current state */
     double gamma_setup, omega_setup;     /* the Newton matrix's gamma and speed */
     long n_setups;
+    rs_dyn_stats done; /* CVODE's counts of the runs before the last (re)start */
+    rs_dyn_extra_fn extra;
+    void *extra_ctx;
+    rs_dyn_root_fn rootfn;
+    int nroot;
+    void *root_ctx;
     rs_diag *d;
 };
 

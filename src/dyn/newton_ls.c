@@ -29,14 +29,15 @@ static SUNLinearSolver_Type newton_type(SUNLinearSolver S)
 
 /* CVODE never calls setup for a matrix-embedded solver (and does not rescale
  * for a changed gamma), so the reduced matrix is refactored in solve
- * whenever gamma or the speed changed since the last factorisation. */
+ * whenever gamma changed or the speed by more than 1e-4 since the last
+ * factorisation (a slightly stale omega^2 term only slows Newton down). */
 static int refactor_if_needed(rs_dyn *s)
 {
     double gamma, t;
     if (CVodeGetCurrentGamma(s->cv, &gamma) != CV_SUCCESS || CVodeGetCurrentTime(s->cv, &t) != CV_SUCCESS)
         return SUNLS_MEM_FAIL;
     double w = dyn_omega(s, t);
-    if (s->n_setups > 0 && gamma == s->gamma_setup && fabs(w - s->omega_setup) <= 1e-7 * fmax(w, 1.0))
+    if (s->n_setups > 0 && gamma == s->gamma_setup && fabs(w - s->omega_setup) <= 1e-4 * fmax(w, 1.0))
         return SUNLS_SUCCESS;
     s->gamma_setup = gamma;
     s->omega_setup = w;

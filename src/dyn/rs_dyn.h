@@ -3,6 +3,8 @@
 #ifndef RS_DYN_H
 #define RS_DYN_H
 
+#include "rs_formula.h"
+#include "rs_trip.h"
 #include "rs_util.h"
 
 /* Conventions (docs/trip.md section 13).  SI throughout.  z is the radial
@@ -99,15 +101,39 @@ double rs_dyn_state(const rs_dyn *s, double *x, double *v);
  * - g sum b m z  (the sums over the bodies and, with the consistent mass,
  * the springs) [J]. */
 double rs_dyn_energy(const rs_dyn *s);
+/* Kinetic energy 1/2 v^T M v of the velocities v[size] [J]. */
+double rs_dyn_kinetic(const rs_dyn *s, const double *v);
 /* Compressive seat forces of spring i at the current state [N]: the force
  * its inward end node pushes its seat with (toward -z) and its outward end
  * (toward +z), from the end nodes' equations of motion (inertia included). */
-void rs_dyn_seat_forces(const rs_dyn *s, int i, double *c_in, double *c_out);
+void rs_dyn_seat_forces(rs_dyn *s, int i, double *c_in, double *c_out);
 
 typedef struct rs_dyn_stats {
     long steps, rhs_evals, newton_iters, newton_fails, lin_setups, error_fails;
 } rs_dyn_stats;
 void rs_dyn_get_stats(const rs_dyn *s, rs_dyn_stats *st);
+
+/* ---- pieces for an event-driven caller (the flexible trip, trip_flex.c) ---- */
+/* Extra generalised forces on the body coordinates (Coulomb friction of the
+ * sliding plungers): fn adds to f[0..n_q) at (t, x, v).  They are left out
+ * of the Newton matrix (CVODE's Newton then converges a little slower). */
+typedef void (*rs_dyn_extra_fn)(void *ctx, double t, const double *x, const double *v, double *f);
+void rs_dyn_set_extra(rs_dyn *s, rs_dyn_extra_fn fn, void *ctx);
+/* Root functions g[nroot] of (t, x, v) for CVODE (direction: falling). */
+typedef int (*rs_dyn_root_fn)(void *ctx, double t, const double *x, const double *v, double *g);
+int rs_dyn_set_roots(rs_dyn *s, int nroot, rs_dyn_root_fn fn, void *ctx);
+/* Restart at (t, x[size], v[size]) with the current lock pattern (refactors
+ * the mass matrix, CVodeReInit).  RS_OK or RS_ERR_NUMERIC. */
+int rs_dyn_restart(rs_dyn *s, double t, const double *x, const double *v);
+/* One CVODE step toward t_stop: *root = 1 when a root function fell
+ * through zero (rootsfound in fired[nroot]).  RS_OK or RS_ERR_NUMERIC. */
+int rs_dyn_step(rs_dyn *s, double t_stop, int *root, int *fired);
+/* Accelerations a[size] (locked coordinates 0) and the constraint forces
+ * lambda[n_q] the locks carry (0 for free ones) at (t, x, v) [N]. */
+int rs_dyn_accel(rs_dyn *s, double t, const double *x, const double *v, double *a, double *lambda);
+/* Velocity change per unit generalised impulse on coordinate j, all
+ * coordinates free: dv = M^-1 e_j [size].  RS_OK or RS_ERR_NUMERIC. */
+int rs_dyn_impulse_response(rs_dyn *s, int j, double *dv);
 
 /* Lowest natural frequency [rad/s] of the system at rest (omega = 0, all
  * body coordinates free, damping off): the generalised eigenproblem
@@ -117,5 +143,57 @@ int rs_dyn_fundamental(const rs_dyn *s, double *omega_1);
 
 /* The first surge frequency of a spring between fixed seats, pi sqrt(k/m_s) [rad/s]. */
 double rs_dyn_surge_omega(const rs_dyn_spring *sp);
+
+/* ---- the trip bolt with flexible springs (trip_flex.c) ----------------------
+ * The two plungers of rs_trip.h (q1, q2) and both springs as bars, in one
+ * system: inner spring from the inner plunger (z2_in + q1 + q2) to the
+ * outer plunger's back cover (z2_out + q1), outer spring from the outer
+ * plunger (z1_in + q1) to the adjusting bushing (z1_out).  Coulomb friction
+ * with the normal forces of docs/trip.md T4 on the sliding plungers, lock
+ * release as events, the inelastic impact of the inner plunger at the top
+ * (the impulse reaches the spring nodes through the consistent mass), the
+ * trip at q1 = H.  Handled: the monotone sequence (each plunger leaves its
+ * seat once and never comes back; the inner stays at the top once there).
+ * A velocity reversal, a reseat or the inner leaving the top stops the run
+ * with RS_ERR_NUMERIC and a message saying so.  Not modelled (refused by
+ * rs_dyn_trip_check): oil (buoyancy, film drag) and gravity. */
+#define RS_DYN_DEFAULT_ELEMENTS 24
+#define RS_DYN_DEFAULT_DAMPING 0.005
+typedef struct rs_dyn_flexible {
+    int elements;         /* per spring; 0 = RS_DYN_DEFAULT_ELEMENTS */
+    double damping_ratio; /* at each spring's first surge mode; < 0 = RS_DYN_DEFAULT_DAMPING */
+} rs_dyn_flexible;
+
+typedef struct rs_dyn_trip_sample {
+    double t, omega, q1, q2, v1, v2;  /* [s], [rad/s], [m], [m/s] */
+    double c_in[2], c_out[2];         /* compressive seat forces [N]: [0] outer spring, [1] inner */
+} rs_dyn_trip_sample;
+
+typedef struct rs_dyn_trip_result {
+    int status;                  /* RS_OK tripped, RS_NO_TRIP, RS_CRITICAL, or a failure */
+    double t_trip, omega_trip;
+    int inner_lifted, inner_topped, outer_lifted;
+    double omega_inner_lift, omega_inner_top, omega_outer_lift;
+    double surge_hz[2];          /* first surge frequency at rest between its seats [Hz] */
+    double min_seat[2][2];       /* lowest compressive seat force of the run [spring][0 in, 1 out] [N] */
+    double omega_min_seat[2][2]; /* the speed then [rad/s] */
+    int liftoff;                 /* 1: a seat force went negative (the seat would have to pull) */
+    long n_impacts;
+    double impact_loss;          /* kinetic energy lost in the impact [J] */
+    rs_dyn_stats stats;          /* CVODE's counts */
+    int elements;
+    double damping_ratio;
+    rs_dyn_trip_sample *samples; /* every CVODE step, malloc'd */
+    size_t n_samples, cap;
+} rs_dyn_trip_result;
+
+/* What the flexible model cannot do with p (env settings), into d.  RS_OK or RS_ERR_INPUT. */
+int rs_dyn_trip_check(const rs_trip_params *p, const rs_dyn_flexible *fx, rs_diag *d);
+/* Simulate p (defaults filled, as rs_trip_get_params gives it) with the
+ * springs outer and inner (at operating temperature) as bars.  r is
+ * overwritten; free its samples with rs_dyn_trip_result_free. */
+int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_spring *inner,
+                    const rs_dyn_flexible *fx, rs_dyn_trip_result *r, rs_diag *d);
+void rs_dyn_trip_result_free(rs_dyn_trip_result *r);
 
 #endif /* RS_DYN_H */

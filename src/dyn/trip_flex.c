@@ -1,0 +1,348 @@
+/* trip_flex.c: the double-plunger trip with both springs as bars, one CVODE BDF system with events */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_dyn.h"
+
+#define RPM(w) ((w) / RS_RPM)
+
+/* Root functions, each >= 0 while the mode holds (docs/trip.md 7 and 13). */
+enum {
+    G_L2A,     /* inner locked on its base: lambda2 + mu2 |N2| (it starts out) */
+    G_L1A,     /* outer locked on its seat: lambda1 + mu1 |N1| */
+    G_Q2_HIGH, /* inner sliding: x_max - q2 (impact at the top) */
+    G_TRIP,    /* H - q1 */
+    G_V2,      /* inner sliding out: q2' (a reversal: not handled) */
+    G_V1,      /* outer sliding out: q1' (not handled) */
+    G_L2B,     /* inner locked at the top: mu2 |N2| - lambda2 (pulled off the top: not handled) */
+    NROOT
+};
+enum { Q1 = 0, Q2 = 1 };
+enum { AT_BASE, AT_TOP, SLIDING };
+
+typedef struct flex {
+    const rs_trip_params *p;
+    rs_dyn *s;
+    int mode[2];   /* AT_BASE / AT_TOP / SLIDING (outward) of q1, q2 */
+    double *a, *x, *v, *dv1, *dv2;
+} flex;
+
+static double omega_at(const rs_trip_params *p, double t) { return p->omega_0 + p->beta * t; }
+
+/* Tangential wall loads (docs/trip.md T4; dry, no gravity). */
+static void normal_forces(const flex *F, double t, const double *x, const double *v, double N[2])
+{
+    const rs_trip_params *p = F->p;
+    double w = omega_at(p, t), e = p->env.axis_offset;
+    double rho1 = p->d_1 + e + x[Q1], rho2 = p->r_0 + e + x[Q1] + x[Q2];
+    N[Q2] = p->m_h2 * (p->beta * rho2 + 2.0 * w * (v[Q1] + v[Q2]));
+    N[Q1] = p->m_h1 * (p->beta * rho1 + 2.0 * w * v[Q1]) + N[Q2];
+}
+
+static void friction(void *ctx, double t, const double *x, const double *v, double *f)
+{
+    flex *F = ctx;
+    double N[2], mu[2] = {F->p->mu_1, F->p->mu_2};
+    normal_forces(F, t, x, v, N);
+    for (int j = 0; j < 2; j++)
+        if (F->mode[j] == SLIDING) f[j] -= mu[j] * fabs(N[j]); /* sliding outward */
+}
+
+static int roots(void *ctx, double t, const double *x, const double *v, double *g)
+{
+    flex *F = ctx;
+    const rs_trip_params *p = F->p;
+    double lam[2], N[2];
+    if (rs_dyn_accel(F->s, t, x, v, F->a, lam) != RS_OK) return RS_ERR_NUMERIC;
+    normal_forces(F, t, x, v, N);
+    for (int i = 0; i < NROOT; i++) g[i] = 1.0;
+    if (F->mode[Q2] == AT_BASE) g[G_L2A] = lam[Q2] + p->mu_2 * fabs(N[Q2]);
+    if (F->mode[Q1] == AT_BASE) g[G_L1A] = lam[Q1] + p->mu_1 * fabs(N[Q1]);
+    if (F->mode[Q2] == SLIDING) {
+        g[G_Q2_HIGH] = p->x_max - x[Q2];
+        g[G_V2] = v[Q2];
+    }
+    if (F->mode[Q2] == AT_TOP) g[G_L2B] = p->mu_2 * fabs(N[Q2]) - lam[Q2];
+    if (F->mode[Q1] == SLIDING) g[G_V1] = v[Q1];
+    g[G_TRIP] = p->stroke - x[Q1];
+    return RS_OK;
+}
+
+static void apply_modes(flex *F)
+{
+    for (int j = 0; j < 2; j++) rs_dyn_lock(F->s, j, F->mode[j] != SLIDING);
+}
+
+/* A lock whose margin is negative at (t, x, v) starts sliding: returns 1 if a mode changed. */
+static int release_locks(flex *F, double t)
+{
+    double lam[2], N[2];
+    int changed = 0;
+    if (rs_dyn_accel(F->s, t, F->x, F->v, F->a, lam) != RS_OK) return -1;
+    normal_forces(F, t, F->x, F->v, N);
+    if (F->mode[Q2] == AT_BASE && lam[Q2] + F->p->mu_2 * fabs(N[Q2]) < 0.0) F->mode[Q2] = SLIDING, changed = 1;
+    if (F->mode[Q1] == AT_BASE && lam[Q1] + F->p->mu_1 * fabs(N[Q1]) < 0.0) F->mode[Q1] = SLIDING, changed = 1;
+    return changed;
+}
+
+/* Inelastic impact of the inner plunger on the top (restitution 0), with
+ * the outer's seat as a second contact when the outer is on it: impulses
+ * P >= 0 so that no contact approaches afterwards and each one with an
+ * impulse ends at rest (docs/trip.md 7), with the velocity change M^-1 C^T P
+ * of the whole system, spring nodes included. */
+static int impact(flex *F, rs_dyn_trip_result *r)
+{
+    rs_dyn *s = F->s;
+    int n = rs_dyn_size(s);
+    if (rs_dyn_impulse_response(s, Q2, F->dv2) != RS_OK || rs_dyn_impulse_response(s, Q1, F->dv1) != RS_OK)
+        return RS_ERR_NUMERIC;
+    double before = rs_dyn_kinetic(s, F->v);
+    /* contact 0: q2 at the top, impulse -P0 on q2; contact 1: q1 on its seat, +P1 on q1 */
+    int seat = F->mode[Q1] == AT_BASE;
+    double p0 = F->v[Q2] / F->dv2[Q2], p1 = 0.0;
+    double v1 = F->v[Q1] - p0 * F->dv2[Q1];
+    if (seat && v1 < 0.0) { /* both contacts: v2' = v2 - p0 dv2[q2] + p1 dv1[q2] = 0, v1' likewise */
+        double a11 = F->dv2[Q2], a12 = -F->dv1[Q2], a21 = F->dv2[Q1], a22 = -F->dv1[Q1];
+        double det = a11 * a22 - a12 * a21;
+        p0 = (F->v[Q2] * a22 - a12 * F->v[Q1]) / det;
+        p1 = (a11 * F->v[Q1] - a21 * F->v[Q2]) / det;
+        if (!(p0 >= 0.0 && p1 >= 0.0)) return RS_ERR_NUMERIC;
+    }
+    for (int k = 0; k < n; k++) F->v[k] += -p0 * F->dv2[k] + p1 * F->dv1[k];
+    F->v[Q2] = 0.0;
+    if (p1 > 0.0) F->v[Q1] = 0.0;
+    F->x[Q2] = F->p->x_max;
+    F->mode[Q2] = AT_TOP;
+    F->mode[Q1] = F->v[Q1] > 0.0 ? SLIDING : F->mode[Q1];
+    r->n_impacts++;
+    r->impact_loss += before - rs_dyn_kinetic(s, F->v);
+    return RS_OK;
+}
+
+static int push(flex *F, rs_dyn_trip_result *r, double t)
+{
+    if (r->n_samples == r->cap) {
+        size_t cap = r->cap ? 2 * r->cap : 1024;
+        if (cap > RS_TRIP_MAX_SAMPLES) return RS_ERR_NUMERIC;
+        rs_dyn_trip_sample *ns = realloc(r->samples, cap * sizeof *ns);
+        if (!ns) return RS_ERR_NOMEM;
+        r->samples = ns;
+        r->cap = cap;
+    }
+    rs_dyn_trip_sample *o = &r->samples[r->n_samples++];
+    rs_dyn_state(F->s, F->x, F->v);
+    o->t = t;
+    o->omega = omega_at(F->p, t);
+    o->q1 = F->x[Q1];
+    o->q2 = F->x[Q2];
+    o->v1 = F->v[Q1];
+    o->v2 = F->v[Q2];
+    for (int i = 0; i < 2; i++) {
+        rs_dyn_seat_forces(F->s, i, &o->c_in[i], &o->c_out[i]);
+        double c[2] = {o->c_in[i], o->c_out[i]};
+        for (int e = 0; e < 2; e++)
+            if (c[e] < r->min_seat[i][e]) {
+                r->min_seat[i][e] = c[e];
+                r->omega_min_seat[i][e] = o->omega;
+            }
+    }
+    return RS_OK;
+}
+
+/* First surge frequency of one spring between fixed seats, at rest [Hz]. */
+static double surge_hz(const rs_spring *sp, const rs_dyn_flexible *fx, rs_diag *d)
+{
+    rs_dyn_params q = {0};
+    q.n_q = 1;
+    q.n_springs = 1;
+    q.spring[0] = (rs_dyn_spring){sp->rate, sp->mass, sp->free_length, fx->elements, 1.0, 0.0,
+                                  {0.0, 0, {0, 0}}, {sp->installed_length, 0, {0, 0}}};
+    rs_dyn *s = rs_dyn_alloc(&q, d);
+    double w = 0.0;
+    if (s) {
+        rs_dyn_lock(s, 0, 1);
+        if (rs_dyn_fundamental(s, &w) != RS_OK) w = 0.0;
+        rs_dyn_free(s);
+    }
+    return w / (2.0 * RS_PI);
+}
+
+int rs_dyn_trip_check(const rs_trip_params *p, const rs_dyn_flexible *fx, rs_diag *d)
+{
+    int bad = 0;
+    const char *why = "is not modelled with spring_model = \"flexible\" (docs/trip.md 13): use \"closed_form\"";
+    if (p->env.fluid_density > 0.0) rs_diag_error(d, NULL, 0, "environment.fluid_density", "%s", why), bad = 1;
+    if (p->env.viscosity > 0.0) rs_diag_error(d, NULL, 0, "environment.fluid_viscosity", "%s", why), bad = 1;
+    if (p->env.gravity > 0.0) rs_diag_error(d, NULL, 0, "environment.gravity", "%s", why), bad = 1;
+    if (fx->elements != 0 && (fx->elements < 2 || fx->elements > RS_DYN_MAX_ELEMENTS))
+        rs_diag_error(d, NULL, 0, "flexible.elements", "must be 2..%d (got %d)", RS_DYN_MAX_ELEMENTS,
+                      fx->elements), bad = 1;
+    if (!(fx->damping_ratio < 1.0) || !isfinite(fx->damping_ratio))
+        rs_diag_error(d, NULL, 0, "flexible.damping_ratio", "must be in [0, 1) (got %g)", fx->damping_ratio), bad = 1;
+    return bad ? RS_ERR_INPUT : RS_OK;
+}
+
+void rs_dyn_trip_result_free(rs_dyn_trip_result *r)
+{
+    free(r->samples);
+    r->samples = NULL;
+    r->n_samples = r->cap = 0;
+}
+
+static void unsupported(rs_diag *d, const char *what, double t, double w)
+{
+    rs_diag_error(d, NULL, 0, "trip",
+                  "flexible springs: %s at t = %.6g s (%.6g rpm); only the monotone sequence is "
+                  "modelled (docs/trip.md 13)", what, t, RPM(w));
+}
+
+int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_spring *inner,
+                    const rs_dyn_flexible *fx_in, rs_dyn_trip_result *r, rs_diag *d)
+{
+    memset(r, 0, sizeof *r);
+    r->status = RS_ERR_INPUT;
+    rs_dyn_flexible fx = *fx_in;
+    if (fx.elements == 0) fx.elements = RS_DYN_DEFAULT_ELEMENTS;
+    if (fx.damping_ratio < 0.0) fx.damping_ratio = RS_DYN_DEFAULT_DAMPING;
+    if (rs_dyn_trip_check(p, &fx, d) != RS_OK) return r->status;
+    r->elements = fx.elements;
+    r->damping_ratio = fx.damping_ratio;
+    for (int i = 0; i < 2; i++)
+        for (int e = 0; e < 2; e++) r->min_seat[i][e] = INFINITY;
+    r->surge_hz[0] = surge_hz(outer, &fx, d);
+    r->surge_hz[1] = surge_hz(inner, &fx, d);
+
+    rs_dyn_params q = {0};
+    q.n_q = 2;
+    q.n_bodies = 2;
+    q.body[0] = (rs_dyn_body){p->m_h1, 1.0, {p->d_1, 1, {Q1, 0}}};
+    q.body[1] = (rs_dyn_body){p->m_h2, 1.0, {p->r_0, 2, {Q1, Q2}}};
+    q.n_springs = 2;
+    q.spring[0] = (rs_dyn_spring){outer->rate, outer->mass, outer->free_length, fx.elements, 1.0,
+                                  fx.damping_ratio, {p->z1_in, 1, {Q1, 0}}, {p->z1_out, 0, {0, 0}}};
+    q.spring[1] = (rs_dyn_spring){inner->rate, inner->mass, inner->free_length, fx.elements, 1.0,
+                                  fx.damping_ratio, {p->z2_in, 2, {Q1, Q2}}, {p->z2_out, 1, {Q1, 0}}};
+    q.omega_0 = p->omega_0;
+    q.beta = p->beta;
+    q.axis_offset = p->env.axis_offset;
+    q.rtol = p->rtol;
+    flex F = {p, NULL, {AT_BASE, AT_BASE}, NULL, NULL, NULL, NULL, NULL};
+    rs_dyn *s = F.s = rs_dyn_alloc(&q, d);
+    if (!s) return r->status;
+    int n = rs_dyn_size(s), st = RS_ERR_NOMEM;
+    F.a = calloc((size_t)n, sizeof *F.a);
+    F.x = calloc((size_t)n, sizeof *F.x);
+    F.v = calloc((size_t)n, sizeof *F.v);
+    F.dv1 = calloc((size_t)n, sizeof *F.dv1);
+    F.dv2 = calloc((size_t)n, sizeof *F.dv2);
+    double t = 0.0;
+    if (!F.a || !F.x || !F.v || !F.dv1 || !F.dv2) goto done;
+    rs_dyn_set_extra(s, friction, &F);
+    st = RS_ERR_NUMERIC;
+    if (rs_dyn_set_roots(s, NROOT, roots, &F) != RS_OK) goto done;
+    /* the run ends at t_end or just below the lower critical speed */
+    double wc = fmin(rs_spring_critical_speed(outer), rs_spring_critical_speed(inner));
+    double t_stop = p->t_end;
+    int stop_critical = 0;
+    if (p->beta > 0.0 && (wc * (1.0 - 1e-6) - p->omega_0) / p->beta < t_stop) {
+        t_stop = (wc * (1.0 - 1e-6) - p->omega_0) / p->beta;
+        stop_critical = 1;
+    }
+    apply_modes(&F);
+    double q0[2] = {0.0, 0.0};
+    if ((st = rs_dyn_start(s, 0.0, q0, NULL)) != RS_OK) goto done;
+    rs_dyn_state(s, F.x, F.v);
+    int ch = release_locks(&F, 0.0);
+    if (ch < 0) goto done;
+    if (ch) {
+        apply_modes(&F);
+        if (rs_dyn_restart(s, 0.0, F.x, F.v) != RS_OK) goto done;
+        if (F.mode[Q2] == SLIDING) r->inner_lifted = 1;
+        if (F.mode[Q1] == SLIDING) r->outer_lifted = 1;
+    }
+    if ((st = push(&F, r, 0.0)) != RS_OK) goto done;
+    for (;;) {
+        int root = 0, fired[NROOT] = {0};
+        if ((st = rs_dyn_step(s, t_stop, &root, fired)) != RS_OK) goto done;
+        t = rs_dyn_state(s, F.x, F.v);
+        if ((st = push(&F, r, t)) != RS_OK) goto done;
+        double w = omega_at(p, t);
+        if (root) {
+            if (fired[G_TRIP]) {
+                r->t_trip = t;
+                r->omega_trip = w;
+                st = RS_OK;
+                goto done;
+            }
+            if (fired[G_V2] || fired[G_V1] || fired[G_L2B]) {
+                unsupported(d, fired[G_L2B] ? "the inner plunger is pulled off the top"
+                               : fired[G_V2] ? "the inner plunger turns back"
+                                             : "the outer plunger turns back", t, w);
+                st = RS_ERR_NUMERIC;
+                goto done;
+            }
+            if (fired[G_L2A]) {
+                F.mode[Q2] = SLIDING;
+                r->inner_lifted = 1;
+                r->omega_inner_lift = w;
+            }
+            if (fired[G_L1A]) {
+                F.mode[Q1] = SLIDING;
+                if (!r->outer_lifted) r->omega_outer_lift = w;
+                r->outer_lifted = 1;
+            }
+            if (fired[G_Q2_HIGH]) {
+                int was_seated = F.mode[Q1] == AT_BASE;
+                if ((st = impact(&F, r)) != RS_OK) {
+                    rs_diag_error(d, NULL, 0, "trip", "flexible springs: no consistent impact at t = %.9g s", t);
+                    goto done;
+                }
+                r->inner_topped = 1;
+                r->omega_inner_top = w;
+                if (was_seated && F.mode[Q1] == SLIDING) {
+                    r->outer_lifted = 1;
+                    r->omega_outer_lift = w;
+                }
+            }
+            apply_modes(&F);
+            if (rs_dyn_restart(s, t, F.x, F.v) != RS_OK) goto done;
+            if ((ch = release_locks(&F, t)) < 0) goto done;
+            if (ch) {
+                if (F.mode[Q1] == SLIDING && !r->outer_lifted) {
+                    r->outer_lifted = 1;
+                    r->omega_outer_lift = w;
+                }
+                apply_modes(&F);
+                if (rs_dyn_restart(s, t, F.x, F.v) != RS_OK) goto done;
+            }
+            if ((st = push(&F, r, t)) != RS_OK) goto done;
+        }
+        if (t >= t_stop) {
+            st = stop_critical ? RS_CRITICAL : RS_NO_TRIP;
+            if (stop_critical)
+                rs_diag_error(d, NULL, 0, "trip", "flexible springs: the spindle reached a spring's critical speed "
+                              "(%.6g rpm) before the plungers tripped", RPM(w));
+            goto done;
+        }
+        if ((long)r->n_samples > p->max_steps) {
+            rs_diag_error(d, NULL, 0, "trip", "flexible springs: step guard reached at t = %.6g s", t);
+            goto done;
+        }
+    }
+done:
+    rs_dyn_get_stats(s, &r->stats);
+    for (int i = 0; i < 2; i++)
+        for (int e = 0; e < 2; e++) {
+            if (!isfinite(r->min_seat[i][e])) r->min_seat[i][e] = 0.0;
+            if (r->min_seat[i][e] < 0.0) r->liftoff = 1;
+        }
+    rs_dyn_free(s);
+    free(F.a);
+    free(F.x);
+    free(F.v);
+    free(F.dv1);
+    free(F.dv2);
+    return r->status = st;
+}
