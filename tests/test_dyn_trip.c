@@ -54,12 +54,87 @@ START_TEST(test_design_trip)
 }
 END_TEST
 
+/* beta -> 0: the flexible trip tends to the quasi-static trip speed (the
+ * static onset chain, docs/trip.md 5), and the lag grows with beta. */
+START_TEST(test_beta_to_zero)
+{
+    double betas[3] = {0.1, 1.0, 10.0}, gap[3];
+    for (int i = 0; i < 3; i++) {
+        rs_test_design g;
+        rs_test_design_init(&g, betas[i], 0);
+        g.p.omega_0 = 3290.0 * RS_RPM;
+        rs_diag *d = rs_diag_alloc();
+        rs_trip *t = rs_trip_alloc(&g.p, d);
+        ck_assert_ptr_nonnull(t);
+        double onset = rs_trip_get_static(t)->omega_trip;
+        rs_dyn_flexible fx = {16, 0.005};
+        rs_dyn_trip_result r;
+        ck_assert_int_eq(rs_dyn_trip_run(rs_trip_get_params(t), &g.s1, &g.s2, &fx, &r, d), RS_OK);
+        gap[i] = (r.omega_trip - onset) / onset;
+        if (verbose())
+            printf("beta %5.1f: flexible %.5f rpm, quasi-static onset %.5f rpm, relative gap %.3e\n", betas[i],
+                   r.omega_trip / RS_RPM, onset / RS_RPM, gap[i]);
+        rs_dyn_trip_result_free(&r);
+        rs_trip_free(t);
+        rs_diag_free(d);
+    }
+    ck_assert(fabs(gap[0]) < 1e-4);
+    ck_assert(gap[0] < gap[1] && gap[1] < gap[2]);
+}
+END_TEST
+
+/* m_s -> 0 (the springs' density scaled down, the same springs in both
+ * models): the flexible trip tends to the quasi-static simulation. */
+START_TEST(test_massless_springs)
+{
+    double scale[3] = {1.0, 0.1, 0.01}, diff[3];
+    for (int i = 0; i < 3; i++) {
+        rs_test_design g;
+        rs_test_design_init(&g, 20.0, 0);
+        g.s1.mass *= scale[i];
+        g.s2.mass *= scale[i];
+        pair a = run_pair(&g, 16, 0.005);
+        diff[i] = fabs(a.flex - a.quasi) / RS_RPM;
+        if (verbose())
+            printf("m_s x %.2f: flexible %.5f rpm, quasi-static %.5f rpm, |difference| %.5f rpm\n", scale[i],
+                   a.flex / RS_RPM, a.quasi / RS_RPM, diff[i]);
+        rs_dyn_trip_result_free(&a.r);
+    }
+    ck_assert(diff[1] < diff[0] && diff[2] < diff[1]);
+    ck_assert(diff[2] < 0.01);
+}
+END_TEST
+
+/* The flexible trip speed converges as the elements grow. */
+START_TEST(test_element_convergence)
+{
+    int ns[4] = {8, 16, 32, 64};
+    double w[4];
+    for (int i = 0; i < 4; i++) {
+        rs_test_design g;
+        rs_test_design_init(&g, 20.0, 0);
+        pair a = run_pair(&g, ns[i], 0.005);
+        w[i] = a.flex / RS_RPM;
+        printf("flexible trip, %2d elements per spring: %.5f rpm (quasi-static %.5f rpm)\n", ns[i], w[i],
+               a.quasi / RS_RPM);
+        rs_dyn_trip_result_free(&a.r);
+    }
+    double d8 = fabs(w[0] - w[3]), d16 = fabs(w[1] - w[3]), d32 = fabs(w[2] - w[3]);
+    printf("differences to 64 elements: %.5f %.5f %.5f rpm\n", d8, d16, d32);
+    ck_assert(d32 <= d16 && d16 <= d8);
+    ck_assert(d32 < 0.01);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip");
     TCase *tc = tcase_create("core");
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, test_design_trip);
+    tcase_add_test(tc, test_beta_to_zero);
+    tcase_add_test(tc, test_massless_springs);
+    tcase_add_test(tc, test_element_convergence);
     suite_add_tcase(s, tc);
     return s;
 }
