@@ -93,4 +93,8 @@ int rs_trip_case_read_plunger_env(rs_reader *r, const config_setting_t *g, const
                                   struct rs_trip_case *tc);
 int rs_trip_case_read_environment(rs_reader *r, const config_setting_t *root, struct rs_trip_case *tc);
 
+/* The optional flexible group of a trip case (flexible_cfg.c); after the spring model. */
+struct rs_trip_case;
+int rs_trip_case_read_flexible(rs_reader *r, const config_setting_t *root, struct rs_trip_case *tc);
+
 #endif /* RS_CASE_IMPL_H */

@@ -11,7 +11,13 @@
 #define RS_TRIP_MAX_SPRINGS 8
 #define RS_TRIP_MAX_RUNS 1000 /* values of spindle.acceleration or adjustment.turns */
 
-typedef enum { RS_SPRINGS_CLOSED_FORM, RS_SPRINGS_STATIC, RS_SPRINGS_CURVES } rs_spring_model;
+typedef enum { RS_SPRINGS_CLOSED_FORM, RS_SPRINGS_STATIC, RS_SPRINGS_CURVES, RS_SPRINGS_FLEXIBLE } rs_spring_model;
+
+/* spring_model = "flexible" (docs/trip.md 13): bars per spring and damping
+ * ratio at the first surge mode (the limit is src/dyn's RS_DYN_MAX_ELEMENTS) */
+#define RS_TRIP_FLEX_DEFAULT_ELEMENTS 24
+#define RS_TRIP_FLEX_DEFAULT_DAMPING 0.005
+#define RS_TRIP_FLEX_MAX_ELEMENTS 4096
 
 /* One KEY=VALUE override applied to the case before it is validated
  * (rotspring sweep --set, rotspring adjust). VALUE is a number in SI or a
@@ -36,6 +42,8 @@ typedef struct rs_trip_case {
     rs_spring_model spring_model;
     char included[4096];       /* files read through @include, resolved, comma-separated ("" none) */
     char curves[4096];         /* spring_model = "curves:FILE": FILE resolved */
+    int flexible_elements;     /* flexible.elements (spring_model = "flexible") */
+    double flexible_damping;   /* flexible.damping_ratio */
     int has_adjustment;
     double thread_pitch;       /* adjustment.thread_pitch [m] */
     int n_turns;

@@ -10,7 +10,8 @@
 #include "rs_trip_case.h"
 
 static const char *const top_keys[] = {"springs", "inner_plunger", "outer_plunger", "spindle",
-                                       "spring_model", "adjustment", "simulation", "environment", NULL};
+                                       "spring_model", "adjustment", "simulation", "environment",
+                                       "flexible", NULL};
 static const char *const inner_keys[] = {"mass", "eccentricity", "travel", "friction", "spring",
                                          "spring_inner_end", "density", "clearance", "guided_length",
                                          "diameter", NULL};
@@ -368,6 +369,8 @@ static int read_spring_model(rs_reader *r, const config_setting_t *root, rs_trip
         tc->spring_model = RS_SPRINGS_CLOSED_FORM;
     else if (strcmp(model, "static") == 0)
         tc->spring_model = RS_SPRINGS_STATIC;
+    else if (strcmp(model, "flexible") == 0)
+        tc->spring_model = RS_SPRINGS_FLEXIBLE;
     else if (strncmp(model, "curves:", 7) == 0 && model[7]) {
         tc->spring_model = RS_SPRINGS_CURVES;
         /* each comma-separated table resolved on its own */
@@ -384,8 +387,8 @@ static int read_spring_model(rs_reader *r, const config_setting_t *root, rs_trip
         }
     } else {
         rs_diag_error(r->diag, RS_CFG_AT(r, config_setting_get_member(root, "spring_model")),
-                      "spring_model", "unknown model \"%s\" (expected \"closed_form\", \"static\" or "
-                      "\"curves:FILE.csv\")", model);
+                      "spring_model", "unknown model \"%s\" (expected \"closed_form\", \"static\", "
+                      "\"flexible\" or \"curves:FILE.csv\")", model);
         return RS_ERR_INPUT;
     }
     return RS_OK;
@@ -466,7 +469,7 @@ int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs
                           tc->springs[tc->outer_spring].name);
         }
         read_spindle(&r, root, tc);
-        read_spring_model(&r, root, tc);
+        if (read_spring_model(&r, root, tc) == RS_OK) rs_trip_case_read_flexible(&r, root, tc);
         read_adjustment(&r, root, tc);
         read_simulation(&r, root, tc);
         if (d->n_errors == before) rs_trip_case_read_environment(&r, root, tc);

@@ -111,4 +111,19 @@ void rs_cli_laws_free(rs_cli_laws *laws);
 int rs_cli_trip_point(const rs_trip_case *tc, int method, rs_trip_static *st, rs_trip_estimate *e,
                       rs_trip_result *r, rs_trip_traj *traj, rs_diag *d);
 
+/* ---- spring_model = "flexible" (trip_flex_cli.c, docs/trip.md 13) ---- */
+#include "rs_dyn.h"
+/* Run the flexible trip of tc (laws from rs_cli_trip_laws).  fr's samples: rs_dyn_trip_result_free. */
+int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_trip_result *fr, rs_diag *d);
+/* The flexible section of the trip output, beside the quasi-static run. */
+void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_trip_result *fr);
+/* The summary with dynamic_trip_rpm from the flexible run and its keys added. */
+int rs_cli_trip_flex_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                             const rs_trip_estimate *e, const rs_trip_result *quasi, const rs_dyn_trip_result *fr,
+                             rs_diag *d);
+/* x.csv -> x_springs.csv (the seat-force CSV and figure beside --csv and --plot). */
+void rs_cli_trip_flex_sibling(char *out, size_t len, const char *path);
+int rs_cli_trip_flex_csv(const char *path, const rs_dyn_trip_result *fr, rs_diag *d);
+int rs_cli_trip_flex_plot(const char *path, const rs_dyn_trip_result *fr, rs_diag *d);
+
 #endif /* RS_CLI_H */

@@ -114,6 +114,8 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     rs_cli_io io;
     memset(&io, 0, sizeof io);
     rs_cli_io_trip_inputs(&io, &base);
+    /* flexible springs: their trip speed beside the quasi-static one (docs/trip.md 13) */
+    int flex = base.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
     rs_trip_case_free(&base);
     rs_cli_io_output(&io, "--csv", a.csv);
     rs_cli_io_figure(&io, "--plot", a.plot);
@@ -121,12 +123,13 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     if (status != RS_OK) return status;
     int n = a.steps;
     double *x = calloc((size_t)n, sizeof *x), *yp = calloc((size_t)n, sizeof *yp),
-           *yd = calloc((size_t)n, sizeof *yd), *yo = calloc((size_t)n, sizeof *yo);
+           *yd = calloc((size_t)n, sizeof *yd), *yo = calloc((size_t)n, sizeof *yo),
+           *yf = calloc((size_t)n, sizeof *yf);
     /* the static (beta -> 0) and dynamic sequences of each step, to flag
      * knife-edge designs where a step changes either */
     rs_trip_sequence *seq = calloc((size_t)n, sizeof *seq), *dseq = calloc((size_t)n, sizeof *dseq);
     int n_edges = 0;
-    if (!x || !yp || !yd || !yo || !seq || !dseq) status = RS_ERR_NOMEM;
+    if (!x || !yp || !yd || !yo || !yf || !seq || !dseq) status = RS_ERR_NOMEM;
     /* the CSV grows row by row in its temporary file and appears only when complete */
     rs_outfile csv;
     rs_csv w;
@@ -141,8 +144,9 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
                                            "paper_trip_rpm",   "dynamic_trip_rpm",
                                            "sequence",         "quasi_static_trip_rpm",
                                            "dynamic_sequence", "knife_edge",
-                                           "inner_onset_hole_down_rpm", "inner_onset_hole_up_rpm"};
-            rs_csv_begin(&w, csv.f, 10, columns);
+                                           "inner_onset_hole_down_rpm", "inner_onset_hole_up_rpm",
+                                           "flexible_trip_rpm"};
+            rs_csv_begin(&w, csv.f, flex ? 11 : 10, columns);
         }
     }
     for (int i = 0; i < n && status == RS_OK; i++) {
@@ -160,8 +164,9 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
         if (i == 0) { /* the header once the key is known to work */
             printf("Sweep of %s from %g to %g%s%s in %d steps (case %s)\n", a.key, a.from, a.to,
                    a.unit[0] ? " " : "", a.unit, n, a.case_path);
-            printf("  %14s %14s %14s %14s %14s  %-31s %s\n", a.unit[0] ? a.unit : "value (SI)", "inner onset rpm",
-                   "quasi-st. rpm", "paper rpm", "dynamic rpm", "sequence (beta -> 0)", "dynamic sequence");
+            printf("  %14s %14s %14s %14s %14s  %-31s %s%s\n", a.unit[0] ? a.unit : "value (SI)", "inner onset rpm",
+                   "quasi-st. rpm", "paper rpm", "dynamic rpm", "sequence (beta -> 0)", "dynamic sequence",
+                   flex ? "  [flexible springs rpm]" : "");
         }
         rs_cli_laws laws;
         memset(&laws, 0, sizeof laws);
@@ -170,6 +175,18 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
         rs_trip_estimate e;
         rs_trip_result r;
         if (status == RS_OK) status = rs_cli_trip_point(&tc, a.method, &st, &e, &r, NULL, d);
+        yf[i] = NAN;
+        if (status == RS_OK && flex) {
+            rs_dyn_trip_result fr;
+            int first = d->n, fs = rs_cli_trip_flex(&tc, &laws, &fr, d);
+            if (fs == RS_OK)
+                yf[i] = fr.omega_trip / RS_RPM;
+            else if (fs < 0 && fs != RS_ERR_NUMERIC)
+                status = fs;
+            else /* no trip, or a sequence the bars do not handle: a gap, the reason as a warning */
+                rs_diag_demote(d, first);
+            rs_dyn_trip_result_free(&fr);
+        }
         if (status == RS_OK) {
             yo[i] = st.inner.status == RS_OK ? st.inner.omega / RS_RPM : NAN;
             yp[i] = (a.method & RS_METHOD_PAPER) && e.status == RS_OK ? e.omega_trip / RS_RPM : NAN;
@@ -186,9 +203,11 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
             double b_down = band ? st.inner_band.down / RS_RPM : NAN, b_up = band ? st.inner_band.up / RS_RPM : NAN;
             char gb[96] = "";
             if (band) snprintf(gb, sizeof gb, "  [gravity: inner onset %.4f .. %.4f rpm]", b_down, b_up);
-            printf("  %14.6g %s %s %s %s  %-31s %s%s%s%s\n", x[i], rs_cli_cell(c1, 32, yo[i]), rs_cli_cell(c4, 32, yq),
+            char fcell[48] = "", c5[32];
+            if (flex) snprintf(fcell, sizeof fcell, "  [%s]", rs_cli_cell(c5, 32, yf[i]));
+            printf("  %14.6g %s %s %s %s  %-31s %s%s%s%s%s\n", x[i], rs_cli_cell(c1, 32, yo[i]), rs_cli_cell(c4, 32, yq),
                    rs_cli_cell(c2, 32, yp[i]), rs_cli_cell(c3, 32, yd[i]), rs_trip_sequence_token(seq[i]),
-                   (a.method & RS_METHOD_DYNAMIC) ? rs_trip_sequence_token(dseq[i]) : "-", gb,
+                   (a.method & RS_METHOD_DYNAMIC) ? rs_trip_sequence_token(dseq[i]) : "-", fcell, gb,
                    edge ? "  <- knife edge: the sequence changed since the previous step" : "",
                    early ? "  (onset below spindle.start: trips as soon as it starts)" : "");
             fflush(stdout);
@@ -203,6 +222,7 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
                 rs_csv_num(&w, edge, 1);
                 rs_csv_num(&w, b_down, 1);
                 rs_csv_num(&w, b_up, 1);
+                if (flex) rs_csv_num(&w, yf[i], 1);
                 rs_csv_end_row(&w);
                 fflush(csv.f);
             }
@@ -231,10 +251,12 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
         char xlabel[400], title[400];
         snprintf(xlabel, sizeof xlabel, "%s [%s]", a.key, a.unit[0] ? a.unit : si_unit_of(a.key));
         snprintf(title, sizeof title, "Trip speed against %s", a.key);
-        rs_xy_series s[3] = {{"time-domain simulation", n, x, yd, NULL, 0},
+        rs_xy_series s[4] = {{flex ? "time-domain simulation, quasi-static springs" : "time-domain simulation", n, x,
+                              yd, NULL, 0},
                              {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0},
-                             {"inner plunger onset ω₂", n, x, yo, "lines lw 1.5 dt 3 lc rgb '#555555'", 0}};
-        rs_xy_chart chart = {title, xlabel, "speed [rpm]", NULL, "top left", 3, s, 0, NULL, 0, 0};
+                             {"inner plunger onset ω₂", n, x, yo, "lines lw 1.5 dt 3 lc rgb '#555555'", 0},
+                             {"time-domain simulation, flexible springs", n, x, yf, "linespoints lw 2 pt 6 ps 1.2", 0}};
+        rs_xy_chart chart = {title, xlabel, "speed [rpm]", NULL, "top left", flex ? 4 : 3, s, 0, NULL, 0, 0};
         status = rs_plot_xy(a.plot, &chart, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }
@@ -242,6 +264,7 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     free(yp);
     free(yd);
     free(yo);
+    free(yf);
     free(seq);
     free(dseq);
     return status;

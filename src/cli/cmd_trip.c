@@ -104,6 +104,16 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_cli_io_output(&io, "--csv", a.csv);
     rs_cli_io_output(&io, "--summary", a.summary);
     rs_cli_io_figure(&io, "--plot", a.plot);
+    int flexible = tc.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
+    char flex_csv[4200], flex_fig[4200];
+    if (flexible && a.csv) {
+        rs_cli_trip_flex_sibling(flex_csv, sizeof flex_csv, a.csv);
+        rs_cli_io_output(&io, "--csv (spring seat forces)", flex_csv);
+    }
+    if (flexible && a.plot) {
+        rs_cli_trip_flex_sibling(flex_fig, sizeof flex_fig, a.plot);
+        rs_cli_io_figure(&io, "--plot (spring seat forces)", flex_fig);
+    }
     char beta[4200];
     if (a.plot && tc.n_accel > 1) {
         beta_figure(beta, sizeof beta, a.plot);
@@ -122,22 +132,34 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_trip_static st;
     rs_trip_estimate e;
     rs_trip_result r;
+    rs_dyn_trip_result fr;
+    memset(&fr, 0, sizeof fr);
     if (status == RS_OK) {
         rs_trip_case_echo(stderr, &tc);
         status = rs_cli_trip_point(&tc, a.method, &st, &e, &r, (a.csv || a.plot) ? &traj : NULL, d);
+    }
+    if (status == RS_OK && flexible) {
+        int first = d->n;
+        int fs = rs_cli_trip_flex(&tc, &laws, &fr, d);
+        if (fs < 0 && fs != RS_ERR_NUMERIC) status = fs;
+        if (fs == RS_OK) rs_diag_demote(d, first);
     }
     if (status == RS_OK) {
         rs_trip_print_statics(stdout, &tc, &st);
         rs_trip_print_result(stdout, &tc.params, a.method & RS_METHOD_PAPER ? &e : NULL,
                              a.method & RS_METHOD_DYNAMIC ? &r : NULL);
+        if (flexible) rs_cli_trip_flex_print(stdout, &r, &fr);
         if ((a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK)
             /* exit 5 (a physics refusal): an error line, by the rule */
             rs_diag_error(d, tc.path, 0, "spindle", "the plungers did not trip: %s",
                             rs_trip_status_text(&tc.params, r.status));
     }
     if (status == RS_OK && a.summary) {
-        status = rs_trip_write_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL,
-                                       a.method & RS_METHOD_DYNAMIC ? &r : NULL, d);
+        if (flexible)
+            status = rs_cli_trip_flex_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL, &r, &fr, d);
+        else
+            status = rs_trip_write_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL,
+                                           a.method & RS_METHOD_DYNAMIC ? &r : NULL, d);
         if (status == RS_OK) fprintf(stderr, "Summary written to %s\n", rs_cli_out_name(a.summary));
     }
     if (status == RS_OK && a.csv) {
@@ -148,9 +170,22 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
         status = rs_trip_plot_traj(a.plot, &tc, &r, &traj, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }
+    if (status == RS_OK && flexible && a.csv) {
+        status = rs_cli_trip_flex_csv(flex_csv, &fr, d);
+        if (status == RS_OK) fprintf(stderr, "Spring seat forces written to %s (%zu samples)\n", flex_csv, fr.n_samples);
+    }
+    if (status == RS_OK && flexible && a.plot) {
+        status = rs_cli_trip_flex_plot(flex_fig, &fr, d);
+        if (status == RS_OK) fprintf(stderr, "Figure written to %s (spring seat forces)\n", flex_fig);
+    }
     if (status == RS_OK && tc.n_accel > 1) status = beta_table(&tc, a.method, a.plot, d);
     /* no trip (or a spring's critical speed) is a physics refusal: exit 5 */
     if (status == RS_OK && (a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK) status = r.status;
+    if (status == RS_OK && flexible && fr.status != RS_OK) {
+        rs_diag_error(d, tc.path, 0, "spring_model", "the flexible simulation did not trip: %s", rs_strerror(fr.status));
+        status = fr.status;
+    }
+    rs_dyn_trip_result_free(&fr);
     rs_trip_traj_free(&traj);
     rs_cli_laws_free(&laws);
     rs_trip_case_free(&tc);

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "rs_dyn.h"
 
 int rs_cli_trip_method(rs_diag *d, const char *command, const char *text, int *method)
 {
@@ -45,6 +46,12 @@ int rs_cli_trip_laws(rs_trip_case *tc, rs_cli_laws *laws, rs_diag *d)
         p->spring_2 = rs_trip_law_static(&laws->linear[0]);
         p->spring_1 = rs_trip_law_static(&laws->linear[1]);
         return RS_OK;
+    case RS_SPRINGS_FLEXIBLE: {
+        /* the quasi-static comparison runs with the closed form; what the bars cannot do is refused */
+        rs_dyn_flexible fx = {tc->flexible_elements, tc->flexible_damping};
+        if (rs_dyn_trip_check(p, &fx, d) != RS_OK) return RS_ERR_INPUT;
+    }
+        /* fall through */
     case RS_SPRINGS_CLOSED_FORM:
         p->spring_2 = rs_trip_law_closed_form(inner);
         p->spring_1 = rs_trip_law_closed_form(outer);

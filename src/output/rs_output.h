@@ -138,6 +138,16 @@ void rs_trip_print_result(FILE *f, const rs_trip_params *p, const rs_trip_estima
  * paper_trip_rpm, dynamic_trip_rpm, sequence, ...); e or r may be NULL. */
 int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
                           const rs_trip_estimate *e, const rs_trip_result *r, rs_diag *d);
+/* The same with extra rows at the end (the flexible springs' keys, docs/trip.md 13). */
+typedef struct rs_summary_row {
+    const char *key;
+    double value;
+    int ok;           /* 0: the value is written as not available */
+    const char *unit;
+} rs_summary_row;
+int rs_trip_write_summary_rows(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                               const rs_trip_estimate *e, const rs_trip_result *r,
+                               const rs_summary_row *extra, int n_extra, rs_diag *d);
 /* Trajectory CSV: t_s,speed_rpm,q1_m,q2_m,q1dot_m_s,q2dot_m_s,stage,event. */
 int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d);
 /* Fig. 13a: plunger lifts against spindle speed with the stage boundaries. */

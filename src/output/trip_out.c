@@ -28,9 +28,13 @@ void rs_trip_case_echo(FILE *f, const rs_trip_case *tc)
     fprintf(f, "  spindle: omega_0 = %.6g rad/s (%.6g rpm), beta = %.6g rad/s^2%s; springs: %s\n", p->omega_0,
             rpm(p->omega_0), p->beta,
             tc->n_accel > 1 ? " (first of several)" : "",
-            tc->spring_model == RS_SPRINGS_STATIC   ? "static (k l, no rotation)"
-            : tc->spring_model == RS_SPRINGS_CURVES ? "FE curves"
-                                                    : "closed form (theory 2)");
+            tc->spring_model == RS_SPRINGS_STATIC     ? "static (k l, no rotation)"
+            : tc->spring_model == RS_SPRINGS_CURVES   ? "FE curves"
+            : tc->spring_model == RS_SPRINGS_FLEXIBLE ? "flexible bars (docs/trip.md 13), beside the closed form"
+                                                      : "closed form (theory 2)");
+    if (tc->spring_model == RS_SPRINGS_FLEXIBLE)
+        fprintf(f, "  flexible springs: %d elements each, damping ratio %g at the first surge mode\n",
+                tc->flexible_elements, tc->flexible_damping);
     if (tc->spring_model == RS_SPRINGS_CURVES) fprintf(f, "  curve tables (resolved against the case's folder): %s\n", tc->curves);
     rs_trip_print_environment(f, tc);
 }
@@ -185,6 +189,13 @@ static void kv_text(rs_csv *w, const char *key, const char *value)
 int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
                           const rs_trip_estimate *e, const rs_trip_result *r, rs_diag *d)
 {
+    return rs_trip_write_summary_rows(path, tc, st, e, r, NULL, 0, d);
+}
+
+int rs_trip_write_summary_rows(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                               const rs_trip_estimate *e, const rs_trip_result *r,
+                               const rs_summary_row *extra, int n_extra, rs_diag *d)
+{
     rs_outfile o;
     if (rs_outfile_open(&o, path, d) != RS_OK) return RS_ERR_IO;
     static const char *const columns[] = {"key", "value", "unit"};
@@ -221,6 +232,7 @@ int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_tri
         kv(&w, "outer_lift_rpm", rpm(r->omega_outer_lift), r->outer_lifted, "rpm");
         kv(&w, "outer_reseats", r->n_reseats, 1, "");
     }
+    for (int i = 0; i < n_extra; i++) kv(&w, extra[i].key, extra[i].value, extra[i].ok, extra[i].unit);
     return rs_outfile_commit(&o, d);
 }
 

@@ -1,0 +1,157 @@
+/* trip_flex_cli.c: rotspring trip with spring_model = "flexible": the run, its table, summary, CSV, figure */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rs_csv.h"
+#include "rs_output.h"
+
+#define RPM(w) ((w) / RS_RPM)
+
+int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_trip_result *fr, rs_diag *d)
+{
+    memset(fr, 0, sizeof *fr);
+    fr->status = RS_ERR_INPUT;
+    rs_trip *t = rs_trip_alloc(&tc->params, d);
+    if (!t) return RS_ERR_INPUT;
+    rs_dyn_flexible fx = {tc->flexible_elements, tc->flexible_damping};
+    /* laws->operating: [0] inner, [1] outer (at temperature) */
+    int st = rs_dyn_trip_run(rs_trip_get_params(t), &laws->operating[1], &laws->operating[0], &fx, fr, d);
+    rs_trip_free(t);
+    return st;
+}
+
+void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_trip_result *fr)
+{
+    static const char *const name[2] = {"outer", "inner"};
+    fprintf(f, "\nFlexible springs (docs/trip.md 13): %d bar elements each, damping ratio %g at the first surge mode\n",
+            fr->elements, fr->damping_ratio);
+    if (fr->status == RS_OK) {
+        fprintf(f, "  dynamic trip speed, flexible springs:      %12.4f rpm\n", RPM(fr->omega_trip));
+        if (quasi->status == RS_OK) {
+            fprintf(f, "  the same with quasi-static closed forms:   %12.4f rpm\n", RPM(quasi->omega_trip));
+            fprintf(f, "  difference (flexible - quasi-static):      %+12.4f rpm\n",
+                    RPM(fr->omega_trip - quasi->omega_trip));
+        }
+    } else {
+        fprintf(f, "  dynamic trip speed, flexible springs: not available (%s)\n", rs_strerror(fr->status));
+    }
+    for (int i = 0; i < 2; i++)
+        fprintf(f, "  %s spring: first surge %.2f Hz at rest; lowest seat forces %.4g N (inward end, at %.2f rpm), "
+                   "%.4g N (outward end, at %.2f rpm)\n",
+                name[i], fr->surge_hz[i], fr->min_seat[i][0], RPM(fr->omega_min_seat[i][0]), fr->min_seat[i][1],
+                RPM(fr->omega_min_seat[i][1]));
+    fprintf(f, "  seat lift-off during the transient: %s\n",
+            fr->liftoff ? "YES (a seat force went negative: the bars are attached, so this is where a real seat "
+                          "would open)"
+                        : "no (every seat force stayed compressive)");
+    fprintf(f, "  CVODE BDF (KLU on the reduced Newton matrix): %ld steps, %ld Newton iterations, %ld Newton "
+               "failures, %ld factorisations, %ld right-hand sides; %ld impact(s), %.4g mJ lost\n",
+            fr->stats.steps, fr->stats.newton_iters, fr->stats.newton_fails, fr->stats.lin_setups,
+            fr->stats.rhs_evals, fr->n_impacts, 1e3 * fr->impact_loss);
+}
+
+int rs_cli_trip_flex_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                             const rs_trip_estimate *e, const rs_trip_result *quasi, const rs_dyn_trip_result *fr,
+                             rs_diag *d)
+{
+    /* dynamic_trip_rpm and its companions are the flexible run's; the quasi-static run beside it */
+    rs_trip_result r = *quasi;
+    r.status = fr->status;
+    r.omega_trip = fr->omega_trip;
+    r.t_trip = fr->t_trip;
+    r.inner_topped = fr->inner_topped;
+    r.omega_inner_top = fr->omega_inner_top;
+    r.outer_lifted = fr->outer_lifted;
+    r.omega_outer_lift = fr->omega_outer_lift;
+    int ok = fr->status == RS_OK, qok = quasi->status == RS_OK;
+    rs_summary_row rows[] = {
+        {"quasi_static_dynamic_trip_rpm", RPM(quasi->omega_trip), qok, "rpm"},
+        {"flexible_minus_quasi_static_rpm", RPM(fr->omega_trip - quasi->omega_trip), ok && qok, "rpm"},
+        {"flexible_elements", fr->elements, 1, ""},
+        {"flexible_damping_ratio", fr->damping_ratio, 1, ""},
+        {"outer_spring_surge_hz", fr->surge_hz[0], fr->surge_hz[0] > 0.0, "Hz"},
+        {"inner_spring_surge_hz", fr->surge_hz[1], fr->surge_hz[1] > 0.0, "Hz"},
+        {"outer_spring_min_seat_force_in_n", fr->min_seat[0][0], 1, "N"},
+        {"outer_spring_min_seat_force_out_n", fr->min_seat[0][1], 1, "N"},
+        {"inner_spring_min_seat_force_in_n", fr->min_seat[1][0], 1, "N"},
+        {"inner_spring_min_seat_force_out_n", fr->min_seat[1][1], 1, "N"},
+        {"flexible_seat_liftoff", fr->liftoff, 1, ""},
+        {"flexible_cvode_steps", (double)fr->stats.steps, 1, ""},
+        {"flexible_newton_iterations", (double)fr->stats.newton_iters, 1, ""},
+        {"flexible_factorisations", (double)fr->stats.lin_setups, 1, ""},
+    };
+    return rs_trip_write_summary_rows(path, tc, st, e, &r, rows, (int)(sizeof rows / sizeof rows[0]), d);
+}
+
+void rs_cli_trip_flex_sibling(char *out, size_t len, const char *path)
+{
+    rs_plot_sibling(out, len, path, "");
+    strncat(out, "_springs", len - strlen(out) - 1);
+    const char *ext = strrchr(path, '.');
+    strncat(out, ext ? ext : ".csv", len - strlen(out) - 1);
+}
+
+static const char *const flex_columns[] = {"t_s", "speed_rpm", "q1_m", "q2_m", "q1dot_m_s", "q2dot_m_s",
+                                           "outer_seat_in_n", "outer_seat_out_n", "inner_seat_in_n",
+                                           "inner_seat_out_n"};
+
+int rs_cli_trip_flex_csv(const char *path, const rs_dyn_trip_result *fr, rs_diag *d)
+{
+    rs_outfile o;
+    if (rs_outfile_open(&o, path, d) != RS_OK) return RS_ERR_IO;
+    rs_csv w;
+    rs_csv_begin(&w, o.f, 10, flex_columns);
+    for (size_t i = 0; i < fr->n_samples; i++) {
+        const rs_dyn_trip_sample *s = &fr->samples[i];
+        double v[10] = {s->t, RPM(s->omega), s->q1, s->q2, s->v1, s->v2, s->c_in[0], s->c_out[0], s->c_in[1], s->c_out[1]};
+        for (int k = 0; k < 10; k++) rs_csv_num(&w, v[k], isfinite(v[k]));
+        rs_csv_end_row(&w);
+    }
+    return rs_outfile_commit(&o, d);
+}
+
+/* The spring end forces against the spindle speed around the flight
+ * (the figure under Fig. 13a): the surge after the inner plunger's impact. */
+int rs_cli_trip_flex_plot(const char *path, const rs_dyn_trip_result *fr, rs_diag *d)
+{
+    size_t n = fr->n_samples;
+    double *x = malloc((n + 1) * sizeof *x), *y[4];
+    int status = x ? RS_OK : RS_ERR_NOMEM;
+    for (int k = 0; k < 4; k++) {
+        y[k] = malloc((n + 1) * sizeof *y[k]);
+        if (!y[k]) status = RS_ERR_NOMEM;
+    }
+    if (status == RS_OK) {
+        for (size_t i = 0; i < n; i++) {
+            const rs_dyn_trip_sample *s = &fr->samples[i];
+            x[i] = RPM(s->omega);
+            y[0][i] = s->c_in[0];
+            y[1][i] = s->c_out[0];
+            y[2][i] = s->c_in[1];
+            y[3][i] = s->c_out[1];
+        }
+        rs_xy_series series[4] = {
+            {"outer spring, on the outer plunger", (int)n, x, y[0], "lines lw 2 lc rgb '#1f77b4'", 0},
+            {"outer spring, on the bushing", (int)n, x, y[1], "lines lw 2 dt 2 lc rgb '#1f77b4'", 0},
+            {"inner spring, on the inner plunger", (int)n, x, y[2], "lines lw 2 lc rgb '#d62728'", 0},
+            {"inner spring, on the back cover", (int)n, x, y[3], "lines lw 2 dt 2 lc rgb '#d62728'", 0},
+        };
+        char title[256];
+        snprintf(title, sizeof title, "Spring seat forces, flexible springs (%d elements each)", fr->elements);
+        rs_xy_chart chart = {title, "spindle speed [rpm]", "compressive seat force [N]", NULL, "top left", 4, series,
+                             0, NULL, 0, 0};
+        if (fr->inner_lifted && fr->omega_trip > fr->omega_inner_lift) {
+            double span = RPM(fr->omega_trip - fr->omega_inner_lift);
+            chart.xmin = RPM(fr->omega_inner_lift) - 0.5 * span;
+            chart.xmax = RPM(fr->omega_trip) + 0.2 * span;
+        }
+        status = rs_plot_xy(path, &chart, d);
+    }
+    free(x);
+    for (int k = 0; k < 4; k++) free(y[k]);
+    return status;
+}
