@@ -51,11 +51,14 @@ static const cli_command commands[] = {
      "                 is a terminal, or always with --progress)\n"},
     {"trip", rs_cmd_trip,
      "trip CASE [--method paper|dynamic|both] [--csv FILE] [--plot FILE] [--summary FILE]\n"
-     "                 static onsets, sequence and trip speed of a trip case\n"},
+     "                 static onsets, sequence and trip speed of a trip case; with\n"
+     "                 spring_model = \"flexible\" also the trip with both springs as bars\n"
+     "                 beside it (--csv/--plot add FILE_springs.csv/.png: the seat forces)\n"},
     {"sweep", rs_cmd_sweep,
      "sweep CASE --set KEY=FROM:TO:STEPS [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against any numeric setting (e.g. spindle.acceleration,\n"
-     "                 environment.temperature); flags knife edges where the sequence changes\n"},
+     "                 environment.temperature); flags knife edges where the sequence changes;\n"
+     "                 a flexible case adds the flexible springs' trip speed\n"},
     {"adjust", rs_cmd_adjust,
      "adjust CASE [--target SPEED] [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against the adjusting-bushing setting (turns)\n"},

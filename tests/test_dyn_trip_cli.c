@@ -1,0 +1,95 @@
+/* test_dyn_trip_cli.c: rotspring trip and sweep with spring_model = "flexible" (cases/trip_flexible.cfg) */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_test.h"
+
+/* The flexible case prints both trip speeds; its quasi-static one is the
+ * shipped closed-form case's simulated trip speed to the last digit; the
+ * surge frequencies are the bars' pi sqrt(k/m_s) / 2 pi to their FE error. */
+START_TEST(trip_flexible_summary)
+{
+    const char *dir = rs_test_tmpdir();
+    char sum[512], sum_cf[512], csv[512], csv_springs[512], fig[512], fig_springs[512];
+    snprintf(sum, sizeof sum, "%s/s.csv", dir);
+    snprintf(sum_cf, sizeof sum_cf, "%s/s_cf.csv", dir);
+    snprintf(csv, sizeof csv, "%s/t.csv", dir);
+    snprintf(csv_springs, sizeof csv_springs, "%s/t_springs.csv", dir);
+    snprintf(fig, sizeof fig, "%s/f.png", dir);
+    snprintf(fig_springs, sizeof fig_springs, "%s/f_springs.png", dir);
+    char flex_case[4200], cf_case[4200];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    snprintf(cf_case, sizeof cf_case, "%s", rs_test_source_path("cases/trip.cfg"));
+    const char *args[] = {"trip", flex_case, "--summary", sum, "--csv", csv, "--plot", fig, NULL};
+    char *out = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, &out, NULL), 0);
+    ck_assert_ptr_nonnull(strstr(out, "dynamic trip speed, flexible springs"));
+    free(out);
+    const char *args_cf[] = {"trip", cf_case, "--summary", sum_cf, NULL};
+    ck_assert_int_eq(rs_test_run_cli(args_cf, NULL, NULL), 0);
+    double flex = rs_test_summary_value(sum, "dynamic_trip_rpm", NULL, 0);
+    double quasi = rs_test_summary_value(sum, "quasi_static_dynamic_trip_rpm", NULL, 0);
+    ck_assert(isfinite(flex) && isfinite(quasi));
+    ck_assert(quasi == rs_test_summary_value(sum_cf, "dynamic_trip_rpm", NULL, 0));
+    ck_assert(fabs(flex - quasi) < 1.0);
+    ck_assert(rs_test_summary_value(sum, "flexible_elements", NULL, 0) == 24.0);
+    rs_test_design g;
+    rs_test_design_init(&g, 20.0, 0);
+    ck_assert_rel(rs_test_summary_value(sum, "inner_spring_surge_hz", NULL, 0), 0.5 * sqrt(g.s2.rate / g.s2.mass), 1e-3);
+    ck_assert_rel(rs_test_summary_value(sum, "outer_spring_surge_hz", NULL, 0), 0.5 * sqrt(g.s1.rate / g.s1.mass), 1e-3);
+    ck_assert(rs_test_summary_value(sum, "flexible_seat_liftoff", NULL, 0) == 0.0);
+    ck_assert(rs_test_exists(csv_springs) && rs_test_exists(fig_springs));
+    char why[512], header[16][256];
+    int n_cols = 0, n_rows = 0;
+    ck_assert_msg(rs_test_csv_check(csv_springs, 0, header, 16, &n_cols, &n_rows, why, sizeof why) == 0, "%s", why);
+    ck_assert_int_eq(n_cols, 10);
+    ck_assert_str_eq(header[9], "inner_seat_out_n");
+    ck_assert_int_gt(n_rows, 100);
+}
+END_TEST
+
+/* sweep --set spindle.acceleration gives the flexible column, rising with beta. */
+START_TEST(sweep_flexible_beta)
+{
+    const char *dir = rs_test_tmpdir();
+    char csv[512];
+    snprintf(csv, sizeof csv, "%s/sw.csv", dir);
+    char flex_case[4200];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    const char *args[] = {"sweep", flex_case, "--set", "spindle.acceleration=5:50:3", "--csv", csv, NULL};
+    ck_assert_int_eq(rs_test_run_cli(args, NULL, NULL), 0);
+    FILE *f = fopen(csv, "r");
+    ck_assert_ptr_nonnull(f);
+    char line[2048];
+    ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
+    ck_assert_ptr_nonnull(strstr(line, "flexible_trip_rpm"));
+    double prev = 0.0;
+    int rows = 0;
+    while (fgets(line, sizeof line, f)) {
+        const char *last = strrchr(line, ',');
+        ck_assert_ptr_nonnull(last);
+        double v = strtod(last + 1, NULL);
+        ck_assert(v > 3299.0 && v > prev);
+        prev = v;
+        rows++;
+    }
+    fclose(f);
+    ck_assert_int_eq(rows, 3);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("dyn_trip_cli");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, trip_flexible_summary);
+    tcase_add_test(tc, sweep_flexible_beta);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void) { return rs_test_main(suite()); }
