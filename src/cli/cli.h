@@ -43,6 +43,8 @@ int rs_cli_modes_critical(FILE *f, const rs_model *m, const rs_spring *s, double
 
 /* The modes section of `rotspring bench` (bench_modes.c); quick: fewer repeats. */
 int rs_cli_bench_modes(int quick, rs_diag *d);
+/* The flexible-spring trip section of `rotspring bench` (bench_dyn.c). */
+int rs_cli_bench_dyn(int quick, rs_diag *d);
 
 /* ---- a command's spring (case_select.c) ---- */
 struct rs_case;
