@@ -54,13 +54,14 @@ static void beta_figure(char *path, size_t len, const char *plot)
 }
 
 /* Trip speed against spindle acceleration (Fig. 13b) for a case with several. */
-static int beta_table(const rs_trip_case *base, int method, const char *plot, rs_diag *d)
+static int beta_table(const rs_trip_case *base, const rs_cli_laws *laws, int method, const char *plot, rs_diag *d)
 {
-    int n = base->n_accel;
+    int n = base->n_accel, flex = base->spring_model == RS_SPRINGS_FLEXIBLE && (method & RS_METHOD_DYNAMIC);
     double *x = calloc((size_t)n, sizeof *x), *yp = calloc((size_t)n, sizeof *yp), *yd = calloc((size_t)n, sizeof *yd);
-    int status = (x && yp && yd) ? RS_OK : RS_ERR_NOMEM;
-    printf("\nTrip speed against spindle acceleration (Fig. 13b)\n  %14s %14s %14s\n", "beta rad/s^2",
-           "paper rpm", "dynamic rpm");
+    double *yf = calloc((size_t)n, sizeof *yf);
+    int status = (x && yp && yd && yf) ? RS_OK : RS_ERR_NOMEM;
+    printf("\nTrip speed against spindle acceleration (Fig. 13b)\n  %14s %14s %14s%s\n", "beta rad/s^2",
+           "paper rpm", "dynamic rpm", flex ? "   flexible rpm     difference" : "");
     for (int i = 0; i < n && status == RS_OK; i++) {
         rs_trip_case tc = *base;
         tc.params.beta = base->accel[i];
@@ -71,22 +72,37 @@ static int beta_table(const rs_trip_case *base, int method, const char *plot, rs
         x[i] = base->accel[i];
         yp[i] = e.status == RS_OK ? e.omega_trip / RS_RPM : NAN;
         yd[i] = r.status == RS_OK ? r.omega_trip / RS_RPM : NAN;
-        char c1[32], c2[32];
-        printf("  %14.6g %s %s\n", x[i], rs_cli_cell(c1, 32, yp[i]), rs_cli_cell(c2, 32, yd[i]));
+        yf[i] = NAN;
+        if (status == RS_OK && flex) {
+            rs_dyn_trip_result fr;
+            int fs = rs_cli_trip_flex(&tc, laws, &fr, d);
+            if (fs == RS_OK) yf[i] = fr.omega_trip / RS_RPM;
+            if (fs < 0 && fs != RS_ERR_NUMERIC) status = fs;
+            rs_dyn_trip_result_free(&fr);
+        }
+        char c1[32], c2[32], c3[32], c4[32];
+        if (flex)
+            printf("  %14.6g %s %s %s %s\n", x[i], rs_cli_cell(c1, 32, yp[i]), rs_cli_cell(c2, 32, yd[i]),
+                   rs_cli_cell(c3, 32, yf[i]), rs_cli_cell(c4, 32, yf[i] - yd[i]));
+        else
+            printf("  %14.6g %s %s\n", x[i], rs_cli_cell(c1, 32, yp[i]), rs_cli_cell(c2, 32, yd[i]));
     }
     if (status == RS_OK && plot) {
         char path[4200];
         beta_figure(path, sizeof path, plot);
-        rs_xy_series s[2] = {{"time-domain simulation", n, x, yd, NULL, 0},
-                             {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0}};
+        rs_xy_series s[3] = {{flex ? "time-domain simulation, quasi-static springs" : "time-domain simulation", n, x,
+                              yd, NULL, 0},
+                             {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0},
+                             {"time-domain simulation, flexible springs", n, x, yf, "linespoints lw 2 pt 6 ps 1.5", 0}};
         rs_xy_chart chart = {"Trip speed against spindle acceleration", "spindle acceleration β [rad/s²]",
-                             "trip speed [rpm]", NULL, "top left", 2, s, 0, NULL, 0, 0};
+                             "trip speed [rpm]", NULL, "top left", flex ? 3 : 2, s, 0, NULL, 0, 0};
         status = rs_plot_xy(path, &chart, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s\n", path);
     }
     free(x);
     free(yp);
     free(yd);
+    free(yf);
     return status;
 }
 
@@ -178,7 +194,7 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
         status = rs_cli_trip_flex_plot(flex_fig, &fr, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s (spring seat forces)\n", flex_fig);
     }
-    if (status == RS_OK && tc.n_accel > 1) status = beta_table(&tc, a.method, a.plot, d);
+    if (status == RS_OK && tc.n_accel > 1) status = beta_table(&tc, &laws, a.method, a.plot, d);
     /* no trip (or a spring's critical speed) is a physics refusal: exit 5 */
     if (status == RS_OK && (a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK) status = r.status;
     if (status == RS_OK && flexible && fr.status != RS_OK) {
