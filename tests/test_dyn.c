@@ -21,15 +21,15 @@ static rs_dyn_params plunger_on_spring(int elements, double omega, double zeta)
     p.n_q = 1;
     p.n_bodies = 1;
     p.body[0].mass = 0.045;
-    p.body[0].at = (rs_dyn_place){5e-3, 1, {0, 0}};
+    p.body[0].at = (rs_dyn_place){5e-3, 1, {0}, {1}};
     p.n_springs = 1;
     p.spring[0].rate = sp.rate;
     p.spring[0].mass = sp.mass;
     p.spring[0].free_length = sp.free_length;
     p.spring[0].elements = elements;
     p.spring[0].damping_ratio = zeta;
-    p.spring[0].in = (rs_dyn_place){6e-3, 1, {0, 0}};
-    p.spring[0].out = (rs_dyn_place){6e-3 + sp.installed_length, 0, {0, 0}};
+    p.spring[0].in = (rs_dyn_place){6e-3, 1, {0}, {1}};
+    p.spring[0].out = (rs_dyn_place){6e-3 + sp.installed_length, 0, {0}, {0}};
     p.omega_0 = omega;
     return p;
 }

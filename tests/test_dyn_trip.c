@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "rs_dyn.h"
+#include "rs_formula.h"
 #include "rs_test.h"
 #include "rs_trip.h"
 
@@ -126,6 +127,51 @@ START_TEST(test_element_convergence)
 }
 END_TEST
 
+/* Unilateral seats: the outer spring with 0.5 mm precompression on a pair
+ * held on its seat (outer plunger's centre across the axis, inner spring
+ * preloaded past the run) loses its bushing seat where the closed form's
+ * outward end force c_out(omega) = 0 (theory 2), on a slow ramp: the
+ * flexible run opens that contact at that speed and the seat force of
+ * the open end stays 0. */
+START_TEST(test_seat_lifts_off)
+{
+    rs_test_design g;
+    rs_test_design_init(&g, 2.0, 0);
+    g.s1.free_length = 42.5e-3;
+    g.s2.installed_length = 30e-3;
+    g.p.z2_out = 36e-3;
+    g.p.d_1 = -10e-3;
+    g.p.omega_0 = 348.0;
+    g.p.omega_end = 360.0;
+    double lo = 300.0, hi = 380.0, ci, co;
+    for (int i = 0; i < 100; i++) {
+        double mid = 0.5 * (lo + hi);
+        rs_rotating_end_forces(g.s1.rate, g.s1.mass, g.s1.free_length - (g.p.z1_out - g.p.z1_in), g.p.z1_in,
+                               g.p.z1_out, mid, &ci, &co);
+        if (co > 0.0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    rs_diag *d = rs_diag_alloc();
+    rs_trip *t = rs_trip_alloc(&g.p, d);
+    ck_assert_ptr_nonnull(t);
+    rs_dyn_flexible fx = {16, 0.005};
+    rs_dyn_trip_result r;
+    ck_assert_int_eq(rs_dyn_trip_run(rs_trip_get_params(t), &g.s1, &g.s2, &fx, &r, d), RS_NO_TRIP);
+    if (verbose())
+        printf("seat lift-off: flexible %.6f rad/s (end %d), closed form c_out = 0 at %.6f rad/s; %ld lift-offs, "
+               "%ld landings\n", r.omega_first_liftoff, r.first_liftoff_end, lo, r.n_liftoffs, r.n_landings);
+    ck_assert(r.liftoff);
+    ck_assert_int_eq(r.first_liftoff_end, 1); /* outer spring, outward end */
+    ck_assert_rel(r.omega_first_liftoff, lo, 2e-4);
+    ck_assert(fabs(r.samples[r.n_samples - 1].c_out[0]) < 1e-6); /* the open end carries nothing */
+    rs_dyn_trip_result_free(&r);
+    rs_trip_free(t);
+    rs_diag_free(d);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip");
@@ -135,6 +181,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_beta_to_zero);
     tcase_add_test(tc, test_massless_springs);
     tcase_add_test(tc, test_element_convergence);
+    tcase_add_test(tc, test_seat_lifts_off);
     suite_add_tcase(s, tc);
     return s;
 }

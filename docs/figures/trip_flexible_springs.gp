@@ -30,7 +30,7 @@ set mxtics 2
 set mytics 2
 set border lw 1.2
 set key top left box lc rgb '#bbbbbb' spacing 1.2
-set xrange [3294.277145:3311.271216]
+set xrange [3294.277156:3311.27119]
 plot \
   data index 0 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'outer spring, on the outer plunger' noenhanced, \
   data index 1 using 1:2 with lines lw 2 dt 2 lc rgb '#1f77b4' title 'outer spring, on the bushing' noenhanced, \

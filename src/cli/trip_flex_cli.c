@@ -44,10 +44,14 @@ void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_t
                    "%.4g N (outward end, at %.2f rpm)\n",
                 name[i], fr->surge_hz[i], fr->min_seat[i][0], RPM(fr->omega_min_seat[i][0]), fr->min_seat[i][1],
                 RPM(fr->omega_min_seat[i][1]));
-    fprintf(f, "  seat lift-off during the transient: %s\n",
-            fr->liftoff ? "YES (a seat force went negative: the bars are attached, so this is where a real seat "
-                          "would open)"
-                        : "no (every seat force stayed compressive)");
+    static const char *const end_name[4] = {"outer spring on the outer plunger", "outer spring on the bushing",
+                                            "inner spring on the inner plunger", "inner spring on the back cover"};
+    if (fr->liftoff)
+        fprintf(f, "  seat lift-off during the transient: YES, first the %s at %.4f rpm (%ld lift-off(s), %ld "
+                   "landing(s))\n",
+                end_name[fr->first_liftoff_end & 3], RPM(fr->omega_first_liftoff), fr->n_liftoffs, fr->n_landings);
+    else
+        fprintf(f, "  seat lift-off during the transient: no (every seat force stayed compressive)\n");
     fprintf(f, "  CVODE BDF (KLU on the reduced Newton matrix): %ld steps, %ld Newton iterations, %ld Newton "
                "failures, %ld factorisations, %ld right-hand sides; %ld impact(s), %.4g mJ lost\n",
             fr->stats.steps, fr->stats.newton_iters, fr->stats.newton_fails, fr->stats.lin_setups,

@@ -15,14 +15,16 @@ static rs_dyn_place node_place(const rs_dyn *s, int i, int k)
     const rs_dyn_spring *sp = &s->p.spring[i];
     if (k == 0) return sp->in;
     if (k == sp->elements) return sp->out;
-    rs_dyn_place pl = {0.0, 1, {s->base[i] + k - 1, 0}};
+    rs_dyn_place pl = {0.0, 1, {s->base[i] + k - 1, 0, 0}, {1, 1, 1}};
     return pl;
 }
+
+static double sign_of(const rs_dyn_place *pl, int a) { return pl->sign[a] < 0 ? -1.0 : 1.0; }
 
 static double place_value(const rs_dyn_place *pl, const double *x)
 {
     double z = pl->z0;
-    for (int a = 0; a < pl->n; a++) z += x[pl->q[a]];
+    for (int a = 0; a < pl->n; a++) z += sign_of(pl, a) * x[pl->q[a]];
     return z;
 }
 
@@ -32,14 +34,14 @@ void dyn_node(const rs_dyn *s, int i, int k, const double *x, const double *v, d
     *z = place_value(&pl, x);
     if (v && zd) {
         *zd = 0.0;
-        for (int a = 0; a < pl.n; a++) *zd += v[pl.q[a]];
+        for (int a = 0; a < pl.n; a++) *zd += sign_of(&pl, a) * v[pl.q[a]];
     }
 }
 
 /* Add a node force to the generalised force: virtual work through the place. */
 static void scatter(const rs_dyn_place *pl, double fz, double *f)
 {
-    for (int a = 0; a < pl->n; a++) f[pl->q[a]] += fz;
+    for (int a = 0; a < pl->n; a++) f[pl->q[a]] += sign_of(pl, a) * fz;
 }
 
 void dyn_forces(const rs_dyn *s, double t, const double *x, const double *v, double *f)
@@ -165,10 +167,11 @@ static void add_values(void *vctx, const rs_dyn_place *pa, const rs_dyn_place *p
     for (int a = 0; a < pa->n; a++)
         for (int b = 0; b < pb->n; b++) {
             long at = find(A, pa->q[a], pb->q[b]);
-            A->m[at] += m;
-            A->mc[at] += mc;
-            A->k[at] += k;
-            A->c[at] += c;
+            double sg = sign_of(pa, a) * sign_of(pb, b);
+            A->m[at] += sg * m;
+            A->mc[at] += sg * mc;
+            A->k[at] += sg * k;
+            A->c[at] += sg * c;
         }
 }
 
@@ -177,7 +180,7 @@ int dyn_assemble(rs_dyn *s)
     collect_ctx cx = {NULL, 0, 0, 0};
     for_each_block(s, collect, &cx);
     for (int j = 0; j < s->n && !cx.fail; j++) { /* every diagonal, for locked rows */
-        rs_dyn_place pl = {0.0, 1, {j, 0}};
+        rs_dyn_place pl = {0.0, 1, {j, 0, 0}, {1, 1, 1}};
         collect(&cx, &pl, &pl, 0, 0, 0, 0);
     }
     if (cx.fail) {

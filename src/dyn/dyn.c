@@ -13,7 +13,7 @@ double rs_dyn_surge_omega(const rs_dyn_spring *sp) { return RS_PI * sqrt(sp->rat
 
 static int place_ok(const rs_dyn_place *pl, int n_q)
 {
-    if (pl->n < 0 || pl->n > 2 || !isfinite(pl->z0)) return 0;
+    if (pl->n < 0 || pl->n > 3 || !isfinite(pl->z0)) return 0;
     for (int a = 0; a < pl->n; a++)
         if (pl->q[a] < 0 || pl->q[a] >= n_q) return 0;
     return 1;
@@ -162,11 +162,11 @@ int rs_dyn_step(rs_dyn *s, double t_stop, int *root, int *fired)
     return RS_OK;
 }
 
-int rs_dyn_impulse_response(rs_dyn *s, int j, double *dv)
+int rs_dyn_impulse_response(rs_dyn *s, int j, int n_free, double *dv)
 {
     int saved[RS_DYN_MAX_Q], st = RS_OK;
     memcpy(saved, s->locked, sizeof saved);
-    memset(s->locked, 0, sizeof s->locked);
+    for (int k = 0; k < n_free && k < RS_DYN_MAX_Q; k++) s->locked[k] = 0;
     double *w = N_VGetArrayPointer(s->work);
     if (refactor_mass(s) != RS_OK) st = RS_ERR_NUMERIC;
     if (st == RS_OK) {
@@ -356,7 +356,7 @@ double rs_dyn_energy(const rs_dyn *s)
     for (int b = 0; b < p->n_bodies; b++) {
         const rs_dyn_body *bd = &p->body[b];
         double r = bd->at.z0, bb = bd->buoyancy == 0.0 ? 1.0 : bd->buoyancy;
-        for (int a = 0; a < bd->at.n; a++) r += x[bd->at.q[a]];
+        for (int a = 0; a < bd->at.n; a++) r += (bd->at.sign[a] < 0 ? -1.0 : 1.0) * x[bd->at.q[a]];
         h -= bd->mass * bb * (0.5 * w2 * (r + e) * (r + e) + g * r);
     }
     for (int i = 0; i < p->n_springs; i++) {

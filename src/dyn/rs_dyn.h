@@ -15,8 +15,9 @@
  * between them.  The generalised coordinates are n_q body coordinates q_j
  * (for the trip bolt q1, q2 as in rs_trip.h) followed by the absolute
  * positions of every spring's interior nodes.  A body's radius and a
- * spring end's position are a constant plus a sum of up to two body
- * coordinates (the inner plunger is at r_0 + q1 + q2).
+ * spring end's position are a constant plus a signed sum of up to three
+ * body coordinates (the inner plunger is at r_0 + q1 + q2; an end node off
+ * its seat by a gap g at the seat's place + g or - g).
  *
  * Each spring is a bar of n two-node elements over its free length L_0:
  * element stiffness n k, consistent mass m_s/(6 n) [2 1; 1 2].  Its own
@@ -27,20 +28,21 @@
  * a = 2 zeta / omega_1, omega_1 = pi sqrt(k/m_s) the first surge mode of the
  * spring between fixed seats, so that mode has damping ratio zeta.
  *
- * The ends are attached to their bodies (bilateral) in this version; the
- * seat forces are returned so that a caller can see a lift-off (a negative
- * compressive force).  Unilateral seats are not implemented yet. */
+ * An end is tied to its body here; the unilateral seats of the trip (an end
+ * that lifts off and lands again) are coordinates of their own, a gap, that
+ * the caller locks while the end sits (trip_flex.c). */
 
-#define RS_DYN_MAX_Q 4       /* body coordinates */
+#define RS_DYN_MAX_Q 8       /* body coordinates */
 #define RS_DYN_MAX_BODIES 4
 #define RS_DYN_MAX_SPRINGS 4
 #define RS_DYN_MAX_ELEMENTS 4096
 
-/* Position = z0 + sum of the listed body coordinates [m]. */
+/* Position = z0 + sum of sign[a] q[a] over the listed body coordinates [m]. */
 typedef struct rs_dyn_place {
     double z0;
-    int n;      /* 0 (fixed), 1 or 2 */
-    int q[2];   /* body coordinate indices */
+    int n;        /* 0 (fixed) .. 3 */
+    int q[3];     /* body coordinate indices */
+    int sign[3];  /* +1 or -1; 0 means +1 */
 } rs_dyn_place;
 
 typedef struct rs_dyn_body {
@@ -131,9 +133,10 @@ int rs_dyn_step(rs_dyn *s, double t_stop, int *root, int *fired);
 /* Accelerations a[size] (locked coordinates 0) and the constraint forces
  * lambda[n_q] the locks carry (0 for free ones) at (t, x, v) [N]. */
 int rs_dyn_accel(rs_dyn *s, double t, const double *x, const double *v, double *a, double *lambda);
-/* Velocity change per unit generalised impulse on coordinate j, all
- * coordinates free: dv = M^-1 e_j [size].  RS_OK or RS_ERR_NUMERIC. */
-int rs_dyn_impulse_response(rs_dyn *s, int j, double *dv);
+/* Velocity change per unit generalised impulse on coordinate j with the body
+ * coordinates below n_free freed and the other locks kept: dv = M^-1 e_j
+ * [size].  RS_OK or RS_ERR_NUMERIC. */
+int rs_dyn_impulse_response(rs_dyn *s, int j, int n_free, double *dv);
 
 /* Lowest natural frequency [rad/s] of the system at rest (omega = 0, all
  * body coordinates free, damping off): the generalised eigenproblem
@@ -177,7 +180,10 @@ typedef struct rs_dyn_trip_result {
     double surge_hz[2];          /* first surge frequency at rest between its seats [Hz] */
     double min_seat[2][2];       /* lowest compressive seat force of the run [spring][0 in, 1 out] [N] */
     double omega_min_seat[2][2]; /* the speed then [rad/s] */
-    int liftoff;                 /* 1: a seat force went negative (the seat would have to pull) */
+    int liftoff;                 /* 1: a spring end lifted off its seat (a unilateral contact opened) */
+    long n_liftoffs, n_landings; /* seat openings and closings (each closing an inelastic impact) */
+    double omega_first_liftoff;  /* [rad/s] */
+    int first_liftoff_end;       /* 2 i + e of it: spring i (0 outer, 1 inner), end e (0 inward, 1 outward) */
     long n_impacts;
     double impact_loss;          /* kinetic energy lost in the impact [J] */
     rs_dyn_stats stats;          /* CVODE's counts */

@@ -14,18 +14,24 @@ enum {
     G_L1A,     /* outer locked on its seat: lambda1 + mu1 |N1| */
     G_Q2_HIGH, /* inner sliding: x_max - q2 (impact at the top) */
     G_TRIP,    /* H - q1 */
-    G_V2,      /* inner sliding out: q2' (a reversal: not handled) */
-    G_V1,      /* outer sliding out: q1' (not handled) */
+    G_V2,      /* inner sliding out: q2' + vtol (a reversal: not handled) */
+    G_V1,      /* outer sliding out: q1' + vtol (not handled) */
     G_L2B,     /* inner locked at the top: mu2 |N2| - lambda2 (pulled off the top: not handled) */
-    NROOT
+    G_SEAT,    /* + k, k = 0..3: spring end k on its seat: its compressive force lambda_g (it lifts off) */
+    G_GAP = G_SEAT + 4, /* + k: spring end k off its seat: the gap g (it lands again) */
+    NROOT = G_GAP + 4
 };
-enum { Q1 = 0, Q2 = 1 };
+/* Coordinates: the plungers, then the gap of each spring end off its seat
+ * (end k = 2 i + e of spring i, 0 outer, 1 inner; e = 0 inward, 1 outward),
+ * locked at 0 while the end sits on its seat (docs/trip.md 13). */
+enum { Q1 = 0, Q2 = 1, GAP0 = 2, N_Q = 6 };
 enum { AT_BASE, AT_TOP, SLIDING };
 
 typedef struct flex {
     const rs_trip_params *p;
     rs_dyn *s;
     int mode[2];   /* AT_BASE / AT_TOP / SLIDING (outward) of q1, q2 */
+    int open[4];   /* spring end k is off its seat */
     double *a, *x, *v, *dv1, *dv2;
 } flex;
 
@@ -54,18 +60,27 @@ static int roots(void *ctx, double t, const double *x, const double *v, double *
 {
     flex *F = ctx;
     const rs_trip_params *p = F->p;
-    double lam[2], N[2];
+    double lam[RS_DYN_MAX_Q], N[2];
     if (rs_dyn_accel(F->s, t, x, v, F->a, lam) != RS_OK) return RS_ERR_NUMERIC;
     normal_forces(F, t, x, v, N);
     for (int i = 0; i < NROOT; i++) g[i] = 1.0;
+    for (int k = 0; k < 4; k++) {
+        if (F->open[k])
+            g[G_GAP + k] = x[GAP0 + k];
+        else
+            g[G_SEAT + k] = lam[GAP0 + k];
+    }
     if (F->mode[Q2] == AT_BASE) g[G_L2A] = lam[Q2] + p->mu_2 * fabs(N[Q2]);
     if (F->mode[Q1] == AT_BASE) g[G_L1A] = lam[Q1] + p->mu_1 * fabs(N[Q1]);
+    /* a reversal is a velocity below -vtol: right after a release the plunger
+     * creeps out from rest and the step's error alone can dip below 0 */
+    double vtol = 1e-6 * p->x_max * p->omega_end;
     if (F->mode[Q2] == SLIDING) {
         g[G_Q2_HIGH] = p->x_max - x[Q2];
-        g[G_V2] = v[Q2];
+        g[G_V2] = v[Q2] + vtol;
     }
     if (F->mode[Q2] == AT_TOP) g[G_L2B] = p->mu_2 * fabs(N[Q2]) - lam[Q2];
-    if (F->mode[Q1] == SLIDING) g[G_V1] = v[Q1];
+    if (F->mode[Q1] == SLIDING) g[G_V1] = v[Q1] + vtol;
     g[G_TRIP] = p->stroke - x[Q1];
     return RS_OK;
 }
@@ -73,14 +88,17 @@ static int roots(void *ctx, double t, const double *x, const double *v, double *
 static void apply_modes(flex *F)
 {
     for (int j = 0; j < 2; j++) rs_dyn_lock(F->s, j, F->mode[j] != SLIDING);
+    for (int k = 0; k < 4; k++) rs_dyn_lock(F->s, GAP0 + k, !F->open[k]);
 }
 
 /* A lock whose margin is negative at (t, x, v) starts sliding: returns 1 if a mode changed. */
 static int release_locks(flex *F, double t)
 {
-    double lam[2], N[2];
+    double lam[RS_DYN_MAX_Q], N[2];
     int changed = 0;
     if (rs_dyn_accel(F->s, t, F->x, F->v, F->a, lam) != RS_OK) return -1;
+    for (int k = 0; k < 4; k++)
+        if (!F->open[k] && lam[GAP0 + k] < 0.0) F->open[k] = 1, changed = 1;
     normal_forces(F, t, F->x, F->v, N);
     if (F->mode[Q2] == AT_BASE && lam[Q2] + F->p->mu_2 * fabs(N[Q2]) < 0.0) F->mode[Q2] = SLIDING, changed = 1;
     if (F->mode[Q1] == AT_BASE && lam[Q1] + F->p->mu_1 * fabs(N[Q1]) < 0.0) F->mode[Q1] = SLIDING, changed = 1;
@@ -96,7 +114,8 @@ static int impact(flex *F, rs_dyn_trip_result *r)
 {
     rs_dyn *s = F->s;
     int n = rs_dyn_size(s);
-    if (rs_dyn_impulse_response(s, Q2, F->dv2) != RS_OK || rs_dyn_impulse_response(s, Q1, F->dv1) != RS_OK)
+    /* the plungers free, the spring ends on their seats held there during the impact */
+    if (rs_dyn_impulse_response(s, Q2, 2, F->dv2) != RS_OK || rs_dyn_impulse_response(s, Q1, 2, F->dv1) != RS_OK)
         return RS_ERR_NUMERIC;
     double before = rs_dyn_kinetic(s, F->v);
     /* contact 0: q2 at the top, impulse -P0 on q2; contact 1: q1 on its seat, +P1 on q1 */
@@ -118,6 +137,25 @@ static int impact(flex *F, rs_dyn_trip_result *r)
     F->mode[Q1] = F->v[Q1] > 0.0 ? SLIDING : F->mode[Q1];
     r->n_impacts++;
     r->impact_loss += before - rs_dyn_kinetic(s, F->v);
+    return RS_OK;
+}
+
+/* Spring end k lands on its seat again: an inelastic impact that stops its
+ * gap (the impulse reaches the neighbouring nodes and the plungers through
+ * the consistent mass), and the end is held on the seat. */
+static int land(flex *F, int k, rs_dyn_trip_result *r)
+{
+    int g = GAP0 + k, n = rs_dyn_size(F->s);
+    F->x[g] = 0.0;
+    if (F->v[g] < 0.0) {
+        if (rs_dyn_impulse_response(F->s, g, 0, F->dv1) != RS_OK) return RS_ERR_NUMERIC;
+        double before = rs_dyn_kinetic(F->s, F->v), pimp = -F->v[g] / F->dv1[g];
+        for (int j = 0; j < n; j++) F->v[j] += pimp * F->dv1[j];
+        F->v[g] = 0.0;
+        r->impact_loss += before - rs_dyn_kinetic(F->s, F->v);
+    }
+    F->open[k] = 0;
+    r->n_landings++;
     return RS_OK;
 }
 
@@ -158,7 +196,7 @@ static double surge_hz(const rs_spring *sp, const rs_dyn_flexible *fx, rs_diag *
     q.n_q = 1;
     q.n_springs = 1;
     q.spring[0] = (rs_dyn_spring){sp->rate, sp->mass, sp->free_length, fx->elements, 1.0, 0.0,
-                                  {0.0, 0, {0, 0}}, {sp->installed_length, 0, {0, 0}}};
+                                  {0.0, 0, {0}, {0}}, {sp->installed_length, 0, {0}, {0}}};
     rs_dyn *s = rs_dyn_alloc(&q, d);
     double w = 0.0;
     if (s) {
@@ -215,20 +253,23 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
     r->surge_hz[1] = surge_hz(inner, &fx, d);
 
     rs_dyn_params q = {0};
-    q.n_q = 2;
+    q.n_q = N_Q;
     q.n_bodies = 2;
-    q.body[0] = (rs_dyn_body){p->m_h1, 1.0, {p->d_1, 1, {Q1, 0}}};
-    q.body[1] = (rs_dyn_body){p->m_h2, 1.0, {p->r_0, 2, {Q1, Q2}}};
+    q.body[0] = (rs_dyn_body){p->m_h1, 1.0, {p->d_1, 1, {Q1}, {1}}};
+    q.body[1] = (rs_dyn_body){p->m_h2, 1.0, {p->r_0, 2, {Q1, Q2}, {1, 1}}};
     q.n_springs = 2;
+    /* each end at its seat's place, plus its gap inward ends, minus it outward ends */
     q.spring[0] = (rs_dyn_spring){outer->rate, outer->mass, outer->free_length, fx.elements, 1.0,
-                                  fx.damping_ratio, {p->z1_in, 1, {Q1, 0}}, {p->z1_out, 0, {0, 0}}};
+                                  fx.damping_ratio, {p->z1_in, 2, {Q1, GAP0 + 0}, {1, 1}},
+                                  {p->z1_out, 1, {GAP0 + 1}, {-1}}};
     q.spring[1] = (rs_dyn_spring){inner->rate, inner->mass, inner->free_length, fx.elements, 1.0,
-                                  fx.damping_ratio, {p->z2_in, 2, {Q1, Q2}}, {p->z2_out, 1, {Q1, 0}}};
+                                  fx.damping_ratio, {p->z2_in, 3, {Q1, Q2, GAP0 + 2}, {1, 1, 1}},
+                                  {p->z2_out, 2, {Q1, GAP0 + 3}, {1, -1}}};
     q.omega_0 = p->omega_0;
     q.beta = p->beta;
     q.axis_offset = p->env.axis_offset;
     q.rtol = p->rtol;
-    flex F = {p, NULL, {AT_BASE, AT_BASE}, NULL, NULL, NULL, NULL, NULL};
+    flex F = {p, NULL, {AT_BASE, AT_BASE}, {0, 0, 0, 0}, NULL, NULL, NULL, NULL, NULL};
     rs_dyn *s = F.s = rs_dyn_alloc(&q, d);
     if (!s) return r->status;
     int n = rs_dyn_size(s), st = RS_ERR_NOMEM;
@@ -251,7 +292,7 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
         stop_critical = 1;
     }
     apply_modes(&F);
-    double q0[2] = {0.0, 0.0};
+    double q0[N_Q] = {0.0};
     if ((st = rs_dyn_start(s, 0.0, q0, NULL)) != RS_OK) goto done;
     rs_dyn_state(s, F.x, F.v);
     int ch = release_locks(&F, 0.0);
@@ -261,6 +302,8 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
         if (rs_dyn_restart(s, 0.0, F.x, F.v) != RS_OK) goto done;
         if (F.mode[Q2] == SLIDING) r->inner_lifted = 1;
         if (F.mode[Q1] == SLIDING) r->outer_lifted = 1;
+        for (int k = 0; k < 4; k++)
+            if (F.open[k]) r->liftoff = 1, r->n_liftoffs++;
     }
     if ((st = push(&F, r, 0.0)) != RS_OK) goto done;
     for (;;) {
@@ -282,6 +325,15 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
                                              : "the outer plunger turns back", t, w);
                 st = RS_ERR_NUMERIC;
                 goto done;
+            }
+            for (int k = 0; k < 4; k++) {
+                if (fired[G_SEAT + k]) {
+                    F.open[k] = 1;
+                    if (!r->liftoff) r->omega_first_liftoff = w, r->first_liftoff_end = k;
+                    r->liftoff = 1;
+                    r->n_liftoffs++;
+                }
+                if (fired[G_GAP + k] && (st = land(&F, k, r)) != RS_OK) goto done;
             }
             if (fired[G_L2A]) {
                 F.mode[Q2] = SLIDING;
@@ -334,10 +386,8 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
 done:
     rs_dyn_get_stats(s, &r->stats);
     for (int i = 0; i < 2; i++)
-        for (int e = 0; e < 2; e++) {
+        for (int e = 0; e < 2; e++)
             if (!isfinite(r->min_seat[i][e])) r->min_seat[i][e] = 0.0;
-            if (r->min_seat[i][e] < 0.0) r->liftoff = 1;
-        }
     rs_dyn_free(s);
     free(F.a);
     free(F.x);
