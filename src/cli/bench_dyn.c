@@ -64,7 +64,7 @@ int rs_cli_bench_dyn(int quick, rs_diag *d)
                r.omega_trip / RS_RPM, r.n_steps);
         printf("  flexible springs, 2 x 24 bar elements (%d states; CVODE BDF, KLU): %.4f s, trip %.4f rpm;\n"
                "    %ld steps, %ld Newton iterations, %ld Newton failures, %ld Jacobian factorisations, %ld rhs\n",
-               2 * (2 + 2 * 23), best_f, fr.omega_trip / RS_RPM, fr.stats.steps, fr.stats.newton_iters,
+               2 * (6 + 2 * 23), best_f, fr.omega_trip / RS_RPM, fr.stats.steps, fr.stats.newton_iters,
                fr.stats.newton_fails, fr.stats.lin_setups, fr.stats.rhs_evals);
     }
     rs_dyn_trip_result_free(&fr);
