@@ -127,6 +127,41 @@ START_TEST(test_element_convergence)
 }
 END_TEST
 
+/* A flooded bore (870 kg/m^3, with film drag): plungers and springs buoyant
+ * (docs/trip.md 11.1; the springs' closed form and bars both carry
+ * m_s (1 - rho_f/rho_wire) as centrifugal mass, the bars the true mass as
+ * inertia).  The oil moves the flexible trip by what it moves the
+ * quasi-static one (+200 rpm), and the two stay within a rpm. */
+START_TEST(test_flooded)
+{
+    double shift[2], gap[2];
+    for (int oil = 0; oil < 2; oil++) {
+        rs_test_design g;
+        rs_test_design_init(&g, 20.0, 0);
+        if (oil) {
+            double rho_f = 870.0;
+            g.p.env.fluid_density = rho_f;
+            g.p.env.viscosity = 0.03;
+            for (int j = 0; j < 2; j++) {
+                g.p.env.clearance[j] = 10e-6;
+                g.p.env.guide_length[j] = 10e-3;
+            }
+            g.s1.mass *= 1.0 - rho_f / g.s1.density;
+            g.s2.mass *= 1.0 - rho_f / g.s2.density;
+        }
+        pair a = run_pair(&g, 16, 0.005);
+        shift[oil] = a.quasi / RS_RPM;
+        gap[oil] = (a.flex - a.quasi) / RS_RPM;
+        if (verbose())
+            printf("%s: quasi-static %.4f rpm, flexible %.4f rpm (%+.4f)\n", oil ? "flooded" : "dry", a.quasi / RS_RPM,
+                   a.flex / RS_RPM, gap[oil]);
+        rs_dyn_trip_result_free(&a.r);
+    }
+    ck_assert(shift[1] - shift[0] > 150.0);
+    ck_assert(fabs(gap[1]) < 1.0 && fabs(gap[1] - gap[0]) < 0.5);
+}
+END_TEST
+
 /* Unilateral seats: the outer spring with 0.5 mm precompression on a pair
  * held on its seat (outer plunger's centre across the axis, inner spring
  * preloaded past the run) loses its bushing seat where the closed form's
@@ -182,6 +217,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_massless_springs);
     tcase_add_test(tc, test_element_convergence);
     tcase_add_test(tc, test_seat_lifts_off);
+    tcase_add_test(tc, test_flooded);
     suite_add_tcase(s, tc);
     return s;
 }

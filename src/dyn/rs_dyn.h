@@ -158,8 +158,9 @@ double rs_dyn_surge_omega(const rs_dyn_spring *sp);
  * trip at q1 = H.  Handled: the monotone sequence (each plunger leaves its
  * seat once and never comes back; the inner stays at the top once there).
  * A velocity reversal, a reseat or the inner leaving the top stops the run
- * with RS_ERR_NUMERIC and a message saying so.  Not modelled (refused by
- * rs_dyn_trip_check): oil (buoyancy, film drag) and gravity. */
+ * with RS_ERR_NUMERIC and a message saying so.  Oil (buoyancy of plungers
+ * and springs, film drag) and the axis offset as in docs/trip.md 11; gravity
+ * is not modelled (refused by rs_dyn_trip_check). */
 #define RS_DYN_DEFAULT_ELEMENTS 24
 #define RS_DYN_DEFAULT_DAMPING 0.005
 typedef struct rs_dyn_flexible {

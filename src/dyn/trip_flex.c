@@ -32,19 +32,22 @@ typedef struct flex {
     rs_dyn *s;
     int mode[2];   /* AT_BASE / AT_TOP / SLIDING (outward) of q1, q2 */
     int open[4];   /* spring end k is off its seat */
+    double b[2];   /* buoyancy 1 - rho_f / rho of each plunger (docs/trip.md 11.1) */
+    double drag[2]; /* film drag coefficient of each plunger's guide [N s/m] */
     double *a, *x, *v, *dv1, *dv2;
 } flex;
 
 static double omega_at(const rs_trip_params *p, double t) { return p->omega_0 + p->beta * t; }
 
-/* Tangential wall loads (docs/trip.md T4; dry, no gravity). */
+/* Tangential wall loads (docs/trip.md T4 and 11.1: the Euler load buoyant,
+ * the Coriolis load not; no gravity). */
 static void normal_forces(const flex *F, double t, const double *x, const double *v, double N[2])
 {
     const rs_trip_params *p = F->p;
     double w = omega_at(p, t), e = p->env.axis_offset;
     double rho1 = p->d_1 + e + x[Q1], rho2 = p->r_0 + e + x[Q1] + x[Q2];
-    N[Q2] = p->m_h2 * (p->beta * rho2 + 2.0 * w * (v[Q1] + v[Q2]));
-    N[Q1] = p->m_h1 * (p->beta * rho1 + 2.0 * w * v[Q1]) + N[Q2];
+    N[Q2] = p->m_h2 * (F->b[Q2] * p->beta * rho2 + 2.0 * w * (v[Q1] + v[Q2]));
+    N[Q1] = p->m_h1 * (F->b[Q1] * p->beta * rho1 + 2.0 * w * v[Q1]) + N[Q2];
 }
 
 static void friction(void *ctx, double t, const double *x, const double *v, double *f)
@@ -52,8 +55,10 @@ static void friction(void *ctx, double t, const double *x, const double *v, doub
     flex *F = ctx;
     double N[2], mu[2] = {F->p->mu_1, F->p->mu_2};
     normal_forces(F, t, x, v, N);
-    for (int j = 0; j < 2; j++)
+    for (int j = 0; j < 2; j++) {
         if (F->mode[j] == SLIDING) f[j] -= mu[j] * fabs(N[j]); /* sliding outward */
+        f[j] -= F->drag[j] * v[j];                             /* Couette film (11.1) */
+    }
 }
 
 static int roots(void *ctx, double t, const double *x, const double *v, double *g)
@@ -211,8 +216,6 @@ int rs_dyn_trip_check(const rs_trip_params *p, const rs_dyn_flexible *fx, rs_dia
 {
     int bad = 0;
     const char *why = "is not modelled with spring_model = \"flexible\" (docs/trip.md 13): use \"closed_form\"";
-    if (p->env.fluid_density > 0.0) rs_diag_error(d, NULL, 0, "environment.fluid_density", "%s", why), bad = 1;
-    if (p->env.viscosity > 0.0) rs_diag_error(d, NULL, 0, "environment.fluid_viscosity", "%s", why), bad = 1;
     if (p->env.gravity > 0.0) rs_diag_error(d, NULL, 0, "environment.gravity", "%s", why), bad = 1;
     if (fx->elements != 0 && (fx->elements < 2 || fx->elements > RS_DYN_MAX_ELEMENTS))
         rs_diag_error(d, NULL, 0, "flexible.elements", "must be 2..%d (got %d)", RS_DYN_MAX_ELEMENTS,
@@ -249,27 +252,41 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
     r->damping_ratio = fx.damping_ratio;
     for (int i = 0; i < 2; i++)
         for (int e = 0; e < 2; e++) r->min_seat[i][e] = INFINITY;
-    r->surge_hz[0] = surge_hz(outer, &fx, d);
-    r->surge_hz[1] = surge_hz(inner, &fx, d);
+    /* in oil the springs come with the buoyant mass their closed form carries
+     * (rs_trip_spring_at); the bars need the true mass and the factor apart */
+    double rho_f = p->env.fluid_density, bs[2] = {1.0 - rho_f / outer->density, 1.0 - rho_f / inner->density};
+    if (!(bs[0] > 0.0 && bs[1] > 0.0)) {
+        rs_diag_error(d, NULL, 0, "environment.fluid_density", "a spring is not denser than the fluid");
+        return r->status;
+    }
+    rs_spring sp[2] = {*outer, *inner};
+    for (int i = 0; i < 2; i++) sp[i].mass /= bs[i];
+    r->surge_hz[0] = surge_hz(&sp[0], &fx, d);
+    r->surge_hz[1] = surge_hz(&sp[1], &fx, d);
 
     rs_dyn_params q = {0};
     q.n_q = N_Q;
     q.n_bodies = 2;
-    q.body[0] = (rs_dyn_body){p->m_h1, 1.0, {p->d_1, 1, {Q1}, {1}}};
-    q.body[1] = (rs_dyn_body){p->m_h2, 1.0, {p->r_0, 2, {Q1, Q2}, {1, 1}}};
+    flex F = {p, NULL, {AT_BASE, AT_BASE}, {0, 0, 0, 0}, {1.0, 1.0}, {0.0, 0.0}, NULL, NULL, NULL, NULL, NULL};
+    for (int j = 0; j < 2; j++) {
+        double rho = p->env.density[j] > 0.0 ? p->env.density[j] : RS_TRIP_STEEL_DENSITY;
+        F.b[j] = 1.0 - rho_f / rho;
+        F.drag[j] = rs_trip_film_drag(p, j);
+    }
+    q.body[0] = (rs_dyn_body){p->m_h1, F.b[Q1], {p->d_1, 1, {Q1}, {1}}};
+    q.body[1] = (rs_dyn_body){p->m_h2, F.b[Q2], {p->r_0, 2, {Q1, Q2}, {1, 1}}};
     q.n_springs = 2;
     /* each end at its seat's place, plus its gap inward ends, minus it outward ends */
-    q.spring[0] = (rs_dyn_spring){outer->rate, outer->mass, outer->free_length, fx.elements, 1.0,
+    q.spring[0] = (rs_dyn_spring){outer->rate, sp[0].mass, outer->free_length, fx.elements, bs[0],
                                   fx.damping_ratio, {p->z1_in, 2, {Q1, GAP0 + 0}, {1, 1}},
                                   {p->z1_out, 1, {GAP0 + 1}, {-1}}};
-    q.spring[1] = (rs_dyn_spring){inner->rate, inner->mass, inner->free_length, fx.elements, 1.0,
+    q.spring[1] = (rs_dyn_spring){inner->rate, sp[1].mass, inner->free_length, fx.elements, bs[1],
                                   fx.damping_ratio, {p->z2_in, 3, {Q1, Q2, GAP0 + 2}, {1, 1, 1}},
                                   {p->z2_out, 2, {Q1, GAP0 + 3}, {1, -1}}};
     q.omega_0 = p->omega_0;
     q.beta = p->beta;
     q.axis_offset = p->env.axis_offset;
     q.rtol = p->rtol;
-    flex F = {p, NULL, {AT_BASE, AT_BASE}, {0, 0, 0, 0}, NULL, NULL, NULL, NULL, NULL};
     rs_dyn *s = F.s = rs_dyn_alloc(&q, d);
     if (!s) return r->status;
     int n = rs_dyn_size(s), st = RS_ERR_NOMEM;
