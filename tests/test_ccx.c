@@ -19,10 +19,11 @@ static void print_diag(const rs_diag *d) {
 /* The shipped inner spring at 12 elements per coil (the same polygon in
  * both programs), one offset z_a = -10 mm, 0 rpm and 0.4 omega_c: export,
  * run ccx, read its seat forces, and compare with the nonlinear helix.
- * Measured (docs/helix.md 8): the centrifugal parts agree to 0.05 % of
- * max(|C|, k l); the static parts differ by 1.4-1.5 % (ccx is stiffer, on
- * every mesh from 12 to 36 per coil), so the whole force is held to 2 %,
- * not the 1 % the issue asks for. */
+ * The whole force must agree within 1 % of max(|C|, k l) at rest and at
+ * speed; measured (docs/helix.md 8) 0.07-0.13 % at rest and 0.02-0.05 % at
+ * speed, the centrifugal parts C(omega) - C(0) to 0.01 %.  (Before the
+ * coiled-wire torsion constant (H6c) the static parts differed by 1.4 %:
+ * ccx's expanded bricks are wedges that feel the wire's curvature.) */
 START_TEST(test_ccx_inner) {
     const rs_spring_ends forms[2] = {RS_ENDS_CLOSED_GROUND, RS_ENDS_CLOSED};
     rs_spring s = rs_test_inner_spring();
@@ -64,8 +65,8 @@ START_TEST(test_ccx_inner) {
                " centrifugal part %+.3f %+.3f %%\n",
                omega[i] / RS_RPM, pt[i].c_adjusting, pt[i].c_striking, ca[i], ch[i], 100 * ea, 100 * eh, scale,
                100 * ga, 100 * gh);
-        ck_assert_double_lt(fabs(ea), 0.02);
-        ck_assert_double_lt(fabs(eh), 0.02);
+        ck_assert_double_lt(fabs(ea), 0.01);
+        ck_assert_double_lt(fabs(eh), 0.01);
         ck_assert_double_lt(fabs(ga), 0.01);
         ck_assert_double_lt(fabs(gh), 0.01);
     }

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rs_elem.h"
 #include "rs_formula.h"
 #include "rs_geom.h"
 #include "rs_model.h"
@@ -157,6 +158,97 @@ START_TEST(test_static_rate_project_springs) {
                springs[i].mass * 1e3);
         ck_assert_rel(k, kf, 0.03);
         rs_model_free(m);
+    }
+}
+END_TEST
+
+/* Exact rod theory of the clamped-clamped helix (docs/helix.md 8): the 6 x 6
+ * compliance of the free wire end under an end wrench, by Castigliano over
+ * the continuous helix (section forces N, V_n, V_b against EA, kappa G A;
+ * moments T, M_n, M_b against G J_t, EI, EI), inverted: with both ends
+ * clamped and one moved along z, the rate is K_zz.  Midpoint rule, n steps. */
+static double rod_theory_rate(const rs_spring *s, const rs_section *sec, int n) {
+    double R = 0.5 * s->mean_d, turns = 2.0 * RS_PI * s->n_active;
+    double c = (s->free_length - s->wire_d) / s->n_active / (2.0 * RS_PI); /* closed_ground pitch / 2 pi */
+    double ga = sec->kappa * sec->shear * sec->area;
+    double flex[6] = {1.0 / (sec->youngs * sec->area), 1.0 / ga, 1.0 / ga, 1.0 / (sec->shear * sec->torsion),
+                      1.0 / (sec->youngs * sec->inertia), 1.0 / (sec->youngs * sec->inertia)};
+    double tip[3] = {R * cos(turns), R * sin(turns), c * turns}, ds = hypot(R, c) * turns / n;
+    double C[6][12] = {{0}};
+    for (int k = 0; k < n; k++) {
+        double t = (k + 0.5) * turns / n, h = hypot(R, c);
+        double e[3][3] = {{-R * sin(t) / h, R * cos(t) / h, c / h}, {-cos(t), -sin(t), 0.0}, {0, 0, 0}};
+        e[2][0] = e[0][1] * e[1][2] - e[0][2] * e[1][1]; /* binormal = tangent x normal */
+        e[2][1] = e[0][2] * e[1][0] - e[0][0] * e[1][2];
+        e[2][2] = e[0][0] * e[1][1] - e[0][1] * e[1][0];
+        double r[3] = {tip[0] - R * cos(t), tip[1] - R * sin(t), tip[2] - c * t};
+        double B[6][6] = {{0}}; /* section resultants (local) per unit end wrench (global F, M) */
+        for (int j = 0; j < 3; j++) {
+            double f[3] = {j == 0, j == 1, j == 2};
+            double rf[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+            for (int a = 0; a < 3; a++) {
+                B[a][j] = e[a][0] * f[0] + e[a][1] * f[1] + e[a][2] * f[2];
+                B[3 + a][j] = e[a][0] * rf[0] + e[a][1] * rf[1] + e[a][2] * rf[2];
+                B[3 + a][3 + j] = e[a][j];
+            }
+        }
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 6; j++)
+                for (int a = 0; a < 6; a++) C[i][j] += B[a][i] * flex[a] * B[a][j] * ds;
+    }
+    for (int i = 0; i < 6; i++) C[i][6 + i] = 1.0;
+    for (int col = 0; col < 6; col++) { /* Gauss-Jordan: C^-1 in columns 6..11 */
+        int piv = col;
+        for (int i = col + 1; i < 6; i++)
+            if (fabs(C[i][col]) > fabs(C[piv][col])) piv = i;
+        for (int j = 0; j < 12; j++) {
+            double tmp = C[col][j];
+            C[col][j] = C[piv][j];
+            C[piv][j] = tmp;
+        }
+        double v = C[col][col];
+        for (int j = 0; j < 12; j++) C[col][j] /= v;
+        for (int i = 0; i < 6; i++)
+            if (i != col) {
+                double f = C[i][col];
+                for (int j = 0; j < 12; j++) C[i][j] -= f * C[col][j];
+            }
+    }
+    return C[2][8];
+}
+
+/* rotspring's helix converges to the exact rod theory, and with the coiled-
+ * wire torsion constant (H6c) that rod theory gives a 3D solid helix's rate.
+ * The solid: one active coil, d = 1.6 mm, pitch 0.4 D, both end faces
+ * clamped, one moved along z; ccx 2.20 C3D20R, an O-grid section swept along
+ * the helix, converged to 1e-4 (docs/ccx/solid_helix.geo, docs/helix.md 8):
+ * 38.9927 N/mm at C = 7.5 and 4.86477 N/mm at C = 15. */
+START_TEST(test_rod_theory_and_solid) {
+    const double mean_d[2] = {12e-3, 24e-3}, k_solid[2] = {38.9927e3, 4.86477e3};
+    for (int i = 0; i < 2; i++) {
+        rs_spring s = rs_test_inner_spring();
+        s.mean_d = mean_d[i];
+        s.n_active = 1.0;
+        s.free_length = 0.4 * s.mean_d + s.wire_d;
+        s.installed_length = s.free_length - 0.1e-3;
+        rs_spring_derive(&s);
+        double k[2];
+        for (int j = 0; j < 2; j++) {
+            rs_model *m = build(&s, 96 << j, NULL);
+            k[j] = static_rate(m);
+            rs_model_free(m);
+        }
+        double k_fe = k[1] + (k[1] - k[0]) / 3.0; /* the polygon error is O(h^2) */
+        rs_section coiled, straight;
+        rs_section_coiled_wire(s.wire_d, s.mean_d, s.youngs, s.poisson, s.density, &coiled);
+        rs_section_circle(s.wire_d, s.youngs, s.poisson, s.density, &straight);
+        double k_rod = rod_theory_rate(&s, &coiled, 20000), k_straight = rod_theory_rate(&s, &straight, 20000);
+        printf("C = %4.1f, 1 coil: FE (extrapolated) %.5f N/mm, rod theory %.5f (straight-wire J: %.5f), "
+               "3D solid %.5f: FE - rod %+.4f %%, FE - solid %+.3f %%, straight-wire rod - solid %+.3f %%\n",
+               s.mean_d / s.wire_d, k_fe * 1e-3, k_rod * 1e-3, k_straight * 1e-3, k_solid[i] * 1e-3,
+               100 * (k_fe / k_rod - 1), 100 * (k_fe / k_solid[i] - 1), 100 * (k_straight / k_solid[i] - 1));
+        ck_assert_rel(k_fe, k_rod, 2e-4);
+        ck_assert_rel(k_fe, k_solid[i], 1.5e-3);
     }
 }
 END_TEST
@@ -555,6 +647,7 @@ static Suite *helix_suite(void) {
     tcase_add_test(tc, test_static_rate_convergence);
     tcase_add_test(tc, test_static_rate_project_springs);
     tcase_add_test(tc, test_rate_per_end_form);
+    tcase_add_test(tc, test_rod_theory_and_solid);
     tcase_add_test(tc, test_mesh_files);
     tcase_add_test(tc, test_seat_rotations_free);
     tcase_set_timeout(tc, 120);

@@ -177,8 +177,8 @@ END_TEST
 static rs_model *cantilever(const rs_spring *s, double length, int n_elem) {
     rs_model *m = rs_model_alloc(RS_MODEL_HELIX, n_elem + 1, 6, 6, (size_t)n_elem * 78);
     ck_assert_ptr_nonnull(m);
-    rs_section sec;
-    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &sec);
+    rs_section sec; /* the section the nonlinear solver uses for s's wire */
+    rs_section_coiled_wire(s->wire_d, s->mean_d, s->youngs, s->poisson, s->density, &sec);
     for (int i = 0; i <= n_elem; i++) {
         m->node_xyz[3 * i] = length * i / n_elem;
         m->pos[6 * i + 1] = 0.0;

@@ -16,6 +16,16 @@ void rs_section_circle(double wire_d, double youngs, double poisson, double dens
     sec->inertia = PI * d2 * d2 / 64.0;
     sec->polar = PI * d2 * d2 / 32.0;
     sec->kappa = 6.0 * (1.0 + poisson) / (7.0 + 6.0 * poisson); /* (H6), Cowper */
+    sec->torsion = sec->polar;
+}
+
+void rs_section_coiled_wire(double wire_d, double mean_d, double youngs, double poisson, double density,
+                            rs_section *sec) {
+    rs_section_circle(wire_d, youngs, poisson, density, sec);
+    double c = mean_d / wire_d;
+    /* (H6c): the 3D rate of a coiled wire is the formula's times 1 + 3/(16 C^2),
+     * the Timoshenko rod's (torsion + direct shear) times 1 + 1/(2 kappa C^2) */
+    sec->torsion = sec->polar / (1.0 - (3.0 / 16.0 + 0.5 / sec->kappa) / (c * c));
 }
 
 double rs_beam_phi(const rs_section *sec, double length) {
@@ -84,7 +94,7 @@ static const int plane_xz[4] = {2, 4, 8, 10};
 void rs_beam_stiffness_local(const rs_section *sec, double length, double k[144]) {
     double L = length, phi = rs_beam_phi(sec, L);
     memset(k, 0, 144 * sizeof *k);
-    double ea = sec->youngs * sec->area / L, gj = sec->shear * sec->polar / L;
+    double ea = sec->youngs * sec->area / L, gj = sec->shear * sec->torsion / L;
     k[12 * 0 + 0] = k[12 * 6 + 6] = ea; /* axial */
     k[12 * 0 + 6] = k[12 * 6 + 0] = -ea;
     k[12 * 3 + 3] = k[12 * 9 + 9] = gj; /* torsion */

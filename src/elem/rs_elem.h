@@ -16,7 +16,9 @@ typedef struct rs_section {
     double density; /* rho [kg/m^3] */
     double area;    /* A [m^2] */
     double inertia; /* I = I_y = I_z, second moment of area [m^4] */
-    double polar;   /* J, torsion constant (= polar moment for a circle) [m^4] */
+    double polar;   /* J, polar moment (mass, stresses) [m^4] */
+    double torsion; /* torsion constant of the stiffness, GJ/L [m^4]: J for a straight
+                     * wire, larger for a coiled one (rs_section_coiled_wire) */
     double kappa;   /* Timoshenko shear coefficient [-] */
 } rs_section;
 
@@ -24,6 +26,14 @@ typedef struct rs_section {
  * J = pi d^4/32, kappa = 6 (1 + nu) / (7 + 6 nu) (Cowper 1966, eq. H6 of
  * docs/helix.md), G = E / (2 (1 + nu)). */
 void rs_section_circle(double wire_d, double youngs, double poisson, double density, rs_section *sec);
+
+/* The same wire coiled at mean diameter mean_d [m] (index C = mean_d / wire_d):
+ * the torsion constant becomes J / (1 - (3/16 + 1/(2 kappa)) / C^2) (eq. H6c of
+ * docs/helix.md).  A straight Timoshenko rod misses that the strongly curved
+ * wire's inner fibres are shorter; this correction gives a 3D solid helix's
+ * rate (C3D20R, measured: docs/helix.md 8) to 0.03 % at C = 5 ... 15. */
+void rs_section_coiled_wire(double wire_d, double mean_d, double youngs, double poisson, double density,
+                            rs_section *sec);
 
 /* Shear-deformation parameter Phi = 12 E I / (kappa G A L^2) [-] (eq. H7). */
 double rs_beam_phi(const rs_section *sec, double length);

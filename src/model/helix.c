@@ -73,7 +73,7 @@ rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, r
         return NULL;
     }
     rs_section sec;
-    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &sec);
+    rs_section_coiled_wire(s->wire_d, s->mean_d, s->youngs, s->poisson, s->density, &sec);
     for (int i = 0; i < mesh->n_node; i++) {
         const double *x = mesh->xyz + 3 * i;
         for (int c = 0; c < 3; c++)

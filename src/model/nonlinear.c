@@ -589,7 +589,7 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
         w->opt = *opt;
     else
         rs_nl_options_default(&w->opt);
-    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &w->sec);
+    rs_section_coiled_wire(s->wire_d, s->mean_d, s->youngs, s->poisson, s->density, &w->sec);
     if (rs_model_helix_elements(m, s, &w->n_elem, &w->elem, d) != RS_OK) {
         nl_free(w);
         return NULL;

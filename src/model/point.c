@@ -157,7 +157,7 @@ int rs_model_helix_elements(const rs_model *m, const rs_spring *s, int *n_elem, 
     /* check: the beams of this section must give back K (y = K v for a test
      * vector v, element by element against the triplets) */
     rs_section sec;
-    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &sec);
+    rs_section_coiled_wire(s->wire_d, s->mean_d, s->youngs, s->poisson, s->density, &sec);
     size_t nd = (size_t)m->n_dof;
     double *v = malloc(nd * sizeof *v), *y = malloc(nd * sizeof *y), *z = calloc(nd, sizeof *z);
     if (!v || !y || !z) {

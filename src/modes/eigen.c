@@ -115,7 +115,7 @@ static rs_triplet *build_mass(const rs_model *m, const rs_spring *s, rs_diag *d)
     int n_elem, *elem;
     if (rs_model_helix_elements(m, s, &n_elem, &elem, d) != RS_OK) return NULL;
     rs_section sec;
-    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &sec);
+    rs_section_coiled_wire(s->wire_d, s->mean_d, s->youngs, s->poisson, s->density, &sec);
     M = rs_triplet_alloc(m->n_dof, (size_t)n_elem * 78 + 16);
     for (int e = 0; M && e < n_elem; e++) {
         int a = elem[2 * e], b = elem[2 * e + 1], dof[12];

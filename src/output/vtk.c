@@ -86,7 +86,7 @@ int rs_vtk_write_helix(const char *path, const rs_model *m, const double *u, dou
     int status = rs_model_helix_elements(m, s, &n_elem, &elem, d);
     if (status != RS_OK) return status;
     rs_section sec;
-    rs_section_circle(s->wire_d, s->youngs, s->poisson, s->density, &sec);
+    rs_section_coiled_wire(s->wire_d, s->mean_d, s->youngs, s->poisson, s->density, &sec);
     double *cell = malloc((size_t)n_elem * C_N * sizeof *cell);
     int *node_group = calloc((size_t)m->n_node, sizeof *node_group);
     if (!cell || !node_group) {
