@@ -19,6 +19,12 @@ $R curve cases/trip.cfg --spring outer --model helix -o cases/curves/outer_helix
 $R verify cases/inner.cfg --model helix --plot docs/figures/inner_helix.png > /dev/null
 $R verify cases/outer.cfg --model helix --plot docs/figures/outer_helix.png > /dev/null
 
+# 3b. Campbell diagrams (docs/modes.md 4)
+for s in inner outer; do
+  $R modes cases/$s.cfg --model helix --coriolis --plot docs/figures/${s}_campbell.png > /dev/null
+  $R modes docs/figures/${s}_campbell_wide.cfg --model helix --linear --coriolis --plot docs/figures/${s}_campbell_wide.png > /dev/null
+done
+
 # 4. the end-form figure of docs/helix.md 1: the first 1.5 coils of the inner spring per form
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

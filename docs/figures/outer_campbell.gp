@@ -31,8 +31,8 @@ set mytics 2
 set border lw 1.2
 set key outside right top box lc rgb '#bbbbbb' spacing 1.2
 set xrange [0:6000]
-set label 1 "beyond the speed range: axial critical 17927 rpm, lateral critical 21373 rpm" at graph 0.98, graph 0.97 right font ",11"
-set yrange [0:992.0959019]
+set label 1 "beyond the speed range: axial critical 18008 rpm, lateral critical 21410 rpm" at graph 0.98, graph 0.97 right font ",11"
+set yrange [0:994.0047209]
 plot \
   data index 0 using 1:2 with lines lw 1 lc rgb "#c8c8c8" title '' noenhanced, \
   data index 1 using 1:2 with lines lw 1 lc rgb "#c8c8c8" title '' noenhanced, \

@@ -32,7 +32,7 @@ set border lw 1.2
 set key outside right top box lc rgb '#bbbbbb' spacing 1.2
 set xrange [0:30000]
 unset label 1
-set yrange [0:1013.043108]
+set yrange [0:1013.906203]
 plot \
   data index 0 using 1:2 with lines lw 1 lc rgb "#c8c8c8" title '' noenhanced, \
   data index 1 using 1:2 with lines lw 1 lc rgb "#c8c8c8" title '' noenhanced, \
