@@ -169,7 +169,7 @@ void rs_model_seat_loads(const rs_model *m, const double *r, double z_a, rs_mode
 /* The beams of a helix model, recovered from its stiffness: two nodes
  * coupled in K are joined by one element (true of rs_model_build_helix).
  * *elem gets a new array of *n_elem x 2 node indices (a < b; free it), and
- * the check that the beams of s's wire section (rs_section_circle) give back
+ * the check that the beams of s's wire section (rs_section_coiled_wire) give back
  * m->K to 1e-9 guards against a model built for another spring.  RS_OK;
  * RS_ERR_INPUT (not a helix model, no elements, K not reproduced: message in
  * d) or RS_ERR_NOMEM. */
