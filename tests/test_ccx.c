@@ -20,7 +20,7 @@ static void print_diag(const rs_diag *d) {
  * both programs), one offset z_a = -10 mm, 0 rpm and 0.4 omega_c: export,
  * run ccx, read its seat forces, and compare with the nonlinear helix.
  * The whole force must agree within 1 % of max(|C|, k l) at rest and at
- * speed; measured (docs/helix.md 8) 0.07-0.13 % at rest and 0.02-0.05 % at
+ * speed; measured (docs/helix.md 8) 0.02-0.08 % at rest and 0.00-0.04 % at
  * speed, the centrifugal parts C(omega) - C(0) to 0.01 %.  (Before the
  * coiled-wire torsion constant (H6c) the static parts differed by 1.4 %:
  * ccx's expanded bricks are wedges that feel the wire's curvature.) */

@@ -48,6 +48,7 @@ int rs_export_ccx_deck(const char *dir, const char *job, const rs_mesh *m, const
     FILE *f = o.f;
     double l = rs_spring_precompression(s);
     double d_ccx = s->wire_d * pow(RS_CCX_J_RATIO, -0.25);
+    double rho_ccx = s->density * s->wire_d * s->wire_d / (RS_CCX_A_RATIO * d_ccx * d_ccx); /* rho' A' = rho A */
     fprintf(f, "** rotspring export ccx: spring \"%s\", ends %s, z_a = %.12e m (docs/helix.md 8)\n"
                "** shaft axis = x through the origin; spring axis z; seats at z_a and z_a + L\n"
                "** step 1: precompression %.12e m; steps 2..%d: the speeds (rad/s)",
@@ -77,9 +78,9 @@ int rs_export_ccx_deck(const char *dir, const char *job, const rs_mesh *m, const
     fprintf(f, "*ELSET, ELSET=EALL\nWIRE, SEATA, SEATH\n");
     write_nset(f, "NSEATA", m, RS_MESH_ADJUSTING_END);
     write_nset(f, "NSEATH", m, RS_MESH_STRIKING_END);
-    fprintf(f, "*MATERIAL, NAME=WIRE\n*ELASTIC\n%.12e, %.12e\n*DENSITY\n%.12e\n", s->youngs, s->poisson, s->density);
+    fprintf(f, "*MATERIAL, NAME=WIRE\n*ELASTIC\n%.12e, %.12e\n*DENSITY\n%.12e\n", s->youngs, s->poisson, rho_ccx);
     fprintf(f, "*MATERIAL, NAME=SEAT\n*ELASTIC\n%.12e, %.12e\n*DENSITY\n%.12e\n", RS_CCX_SEAT_STIFFENING * s->youngs,
-            s->poisson, s->density);
+            s->poisson, rho_ccx);
     /* SECTION=CIRC takes the diameters in the 1- and 2-directions (ccx 2.20:
      * radii there give a 16 times softer spring, measured); the section's 1-direction: the spring axis z, never along a wire element
      * of a helix (the section is round, so its orientation does not matter) */
@@ -219,8 +220,7 @@ int rs_export_ccx_read(const char *dir, const char *job, const rs_mesh *m, const
     double *rf = calloc(3 * (size_t)n_ccx, sizeof *rf), *u = calloc(3 * (size_t)n_ccx, sizeof *u);
     double *x = calloc(3 * (size_t)n_ccx, sizeof *x), *share = calloc(3 * (size_t)n_ccx, sizeof *share);
     if (!rf || !u || !x || !share) status = RS_ERR_NOMEM;
-    double d_ccx = s->wire_d * pow(RS_CCX_J_RATIO, -0.25);
-    double rho_a = s->density * RS_CCX_A_RATIO * RS_PI * d_ccx * d_ccx / 4.0;
+    double rho_a = s->density * RS_PI * s->wire_d * s->wire_d / 4.0; /* the deck's rho' A' (its density is scaled) */
     for (int i = 0; i < n_speed && status == RS_OK; i++) {
         /* step 1 is the precompression; speed i is step i + 2 */
         memset(rf, 0, 3 * (size_t)n_ccx * sizeof *rf);

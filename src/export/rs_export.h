@@ -8,9 +8,12 @@
 #include "rs_util.h"
 
 /* CalculiX expands a B32 beam of SECTION=CIRC into C3D20 bricks whose 8-node
- * section has J = 0.97663 and A = 0.98822 of the circle's (docs/toolchain.md
- * 9, measured): the deck's diameter is d 0.97663^(-1/4), restoring J exactly. */
-#define RS_CCX_J_RATIO 0.97663
+ * section has J = 0.97810 (measured on a straight bar in torsion, docs/helix.md
+ * 8 item 4; docs/toolchain.md 9 says 0.97663, which leaves the beam 0.15 %
+ * stiff) and A = 0.98822 of the circle's: the deck's diameter is
+ * d 0.97810^(-1/4), restoring J, and its density is scaled so that the
+ * brick's mass per length is rho pi d^2/4 again. */
+#define RS_CCX_J_RATIO 0.97810
 #define RS_CCX_A_RATIO 0.98822
 /* seated elements are this much stiffer (ccx cannot hold beam rotations) */
 #define RS_CCX_SEAT_STIFFENING 1000.0
