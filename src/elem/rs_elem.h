@@ -31,7 +31,8 @@ void rs_section_circle(double wire_d, double youngs, double poisson, double dens
  * the torsion constant becomes J / (1 - (3/16 + 1/(2 kappa)) / C^2) (eq. H6c of
  * docs/helix.md).  A straight Timoshenko rod misses that the strongly curved
  * wire's inner fibres are shorter; this correction gives a 3D solid helix's
- * rate (C3D20R, measured: docs/helix.md 8) to 0.03 % at C = 5 ... 15. */
+ * rate (C3D20R, measured: docs/helix.md 8) to 0.14 % at C = 5 ... 15 under an
+ * axial load; it is only part of the 3D effect for other loads (docs/helix.md 3). */
 void rs_section_coiled_wire(double wire_d, double mean_d, double youngs, double poisson, double density,
                             rs_section *sec);
 
