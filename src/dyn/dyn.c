@@ -150,11 +150,12 @@ int rs_dyn_step(rs_dyn *s, double t_stop, int *root, int *fired)
     *root = 0;
     if (CVodeSetStopTime(s->cv, t_stop) != CV_SUCCESS) return RS_ERR_NUMERIC;
     int flag = CVode(s->cv, t_stop, s->y, &t, CV_ONE_STEP);
-    s->t = t;
     if (flag < 0) {
+        CVodeGetCurrentTime(s->cv, &t);
         rs_diag_error(s->d, NULL, 0, "flexible", "CVODE failed at t = %.6g s (flag %d)", t, flag);
         return RS_ERR_NUMERIC;
     }
+    s->t = t;
     if (flag == CV_ROOT_RETURN) {
         *root = 1;
         CVodeGetRootInfo(s->cv, fired);

@@ -152,15 +152,18 @@ double rs_dyn_surge_omega(const rs_dyn_spring *sp);
  * system: inner spring from the inner plunger (z2_in + q1 + q2) to the
  * outer plunger's back cover (z2_out + q1), outer spring from the outer
  * plunger (z1_in + q1) to the adjusting bushing (z1_out).  Coulomb friction
- * with the normal forces of docs/trip.md T4 on the sliding plungers, lock
- * release as events, the inelastic impact of the inner plunger at the top
- * (the impulse reaches the spring nodes through the consistent mass), the
- * trip at q1 = H.  Handled: the monotone sequence (each plunger leaves its
- * seat once and never comes back; the inner stays at the top once there).
- * A velocity reversal, a reseat or the inner leaving the top stops the run
- * with RS_ERR_NUMERIC and a message saying so.  Oil (buoyancy of plungers
- * and springs, film drag) and the axis offset as in docs/trip.md 11; gravity
- * is not modelled (refused by rs_dyn_trip_check). */
+ * with the normal forces of docs/trip.md T4 on the sliding plungers; stick/
+ * slip as in sim.c (a sliding plunger whose velocity reverses is tried
+ * stuck, a lock whose friction margin falls through zero slides); a plunger
+ * reaching a stop with approach velocity is an inelastic impact (the
+ * two-contact problem of docs/trip.md 7 with the whole system's M^-1, so the
+ * spring nodes get their share); the trip at q1 = H.  Every spring end is a
+ * unilateral contact: it lifts off its seat when its compressive force falls
+ * through zero and lands (inelastically) when its gap closes.  Verified: the
+ * monotone sequences (each plunger leaves its seat once); the others run but
+ * are not verified (docs/trip.md 13.6).  Oil (buoyancy of plungers and
+ * springs, film drag) and the axis offset as in docs/trip.md 11; gravity is
+ * not modelled (refused by rs_dyn_trip_check). */
 #define RS_DYN_DEFAULT_ELEMENTS 24
 #define RS_DYN_DEFAULT_DAMPING 0.005
 typedef struct rs_dyn_flexible {
@@ -186,7 +189,8 @@ typedef struct rs_dyn_trip_result {
     double omega_first_liftoff;  /* [rad/s] */
     int first_liftoff_end;       /* 2 i + e of it: spring i (0 outer, 1 inner), end e (0 inward, 1 outward) */
     long n_impacts;
-    double impact_loss;          /* kinetic energy lost in the impact [J] */
+    long n_reseats;              /* times the outer plunger came back onto its seat */
+    double impact_loss;          /* kinetic energy lost in the impacts [J] */
     rs_dyn_stats stats;          /* CVODE's counts */
     int elements;
     double damping_ratio;

@@ -8,16 +8,16 @@
 
 #define RPM(w) ((w) / RS_RPM)
 
-/* Root functions, each >= 0 while the mode holds (docs/trip.md 7 and 13). */
+/* Root functions, each >= 0 while the mode holds (docs/trip.md 7 and 13);
+ * j = 0 the outer plunger (q1), j = 1 the inner (q2). */
 enum {
-    G_L2A,     /* inner locked on its base: lambda2 + mu2 |N2| (it starts out) */
-    G_L1A,     /* outer locked on its seat: lambda1 + mu1 |N1| */
-    G_Q2_HIGH, /* inner sliding: x_max - q2 (impact at the top) */
-    G_TRIP,    /* H - q1 */
-    G_V2,      /* inner sliding out: q2' + vtol (a reversal: not handled) */
-    G_V1,      /* outer sliding out: q1' + vtol (not handled) */
-    G_L2B,     /* inner locked at the top: mu2 |N2| - lambda2 (pulled off the top: not handled) */
-    G_SEAT,    /* + k, k = 0..3: spring end k on its seat: its compressive force lambda_g (it lifts off) */
+    G_LA,               /* + j: locked on its base or stuck: lambda + mu |N| (it starts out) */
+    G_LB = G_LA + 2,    /* + j: locked at the top or stuck: mu |N| - lambda (it starts in) */
+    G_LOW = G_LB + 2,   /* + j: sliding in: q (back on its base / seat) */
+    G_V = G_LOW + 2,    /* + j: sliding: dir q' + vtol (its velocity reverses) */
+    G_Q2_HIGH = G_V + 2, /* inner sliding out: x_max - q2 (impact at the top) */
+    G_TRIP,             /* H - q1 */
+    G_SEAT,             /* + k, k = 0..3: spring end k on its seat: its compressive force (it lifts off) */
     G_GAP = G_SEAT + 4, /* + k: spring end k off its seat: the gap g (it lands again) */
     NROOT = G_GAP + 4
 };
@@ -25,17 +25,21 @@ enum {
  * (end k = 2 i + e of spring i, 0 outer, 1 inner; e = 0 inward, 1 outward),
  * locked at 0 while the end sits on its seat (docs/trip.md 13). */
 enum { Q1 = 0, Q2 = 1, GAP0 = 2, N_Q = 6 };
-enum { AT_BASE, AT_TOP, SLIDING };
+/* A plunger's mode: held at a stop or stuck by static friction, or sliding. */
+enum { AT_BASE, AT_TOP, STUCK, SLIDE_OUT, SLIDE_IN };
 
 typedef struct flex {
     const rs_trip_params *p;
     rs_dyn *s;
-    int mode[2];   /* AT_BASE / AT_TOP / SLIDING (outward) of q1, q2 */
+    int mode[2];   /* of q1, q2 */
     int open[4];   /* spring end k is off its seat */
     double b[2];   /* buoyancy 1 - rho_f / rho of each plunger (docs/trip.md 11.1) */
     double drag[2]; /* film drag coefficient of each plunger's guide [N s/m] */
     double *a, *x, *v, *dv1, *dv2;
 } flex;
+
+static int is_locked(int m) { return m == AT_BASE || m == AT_TOP || m == STUCK; }
+static int dir_of(int m) { return m == SLIDE_OUT ? 1 : m == SLIDE_IN ? -1 : 0; }
 
 static double omega_at(const rs_trip_params *p, double t) { return p->omega_0 + p->beta * t; }
 
@@ -50,15 +54,26 @@ static void normal_forces(const flex *F, double t, const double *x, const double
     N[Q1] = p->m_h1 * (F->b[Q1] * p->beta * rho1 + 2.0 * w * v[Q1]) + N[Q2];
 }
 
+static double mu_of(const flex *F, int j) { return j == Q1 ? F->p->mu_1 : F->p->mu_2; }
+
 static void friction(void *ctx, double t, const double *x, const double *v, double *f)
 {
     flex *F = ctx;
-    double N[2], mu[2] = {F->p->mu_1, F->p->mu_2};
+    double N[2];
     normal_forces(F, t, x, v, N);
     for (int j = 0; j < 2; j++) {
-        if (F->mode[j] == SLIDING) f[j] -= mu[j] * fabs(N[j]); /* sliding outward */
+        f[j] -= dir_of(F->mode[j]) * mu_of(F, j) * fabs(N[j]); /* Coulomb, against the sliding */
         f[j] -= F->drag[j] * v[j];                             /* Couette film (11.1) */
     }
+}
+
+/* lock margins of plunger j: [0] holds it from moving out, [1] from moving in */
+static void margins(const flex *F, int j, const double *lam, const double *N, double g[2])
+{
+    double fr = mu_of(F, j) * fabs(N[j]);
+    int m = F->mode[j];
+    g[0] = m == AT_BASE || m == STUCK ? lam[j] + fr : 1.0;
+    g[1] = m == AT_TOP || m == STUCK ? fr - lam[j] : 1.0;
 }
 
 static int roots(void *ctx, double t, const double *x, const double *v, double *g)
@@ -75,74 +90,112 @@ static int roots(void *ctx, double t, const double *x, const double *v, double *
         else
             g[G_SEAT + k] = lam[GAP0 + k];
     }
-    if (F->mode[Q2] == AT_BASE) g[G_L2A] = lam[Q2] + p->mu_2 * fabs(N[Q2]);
-    if (F->mode[Q1] == AT_BASE) g[G_L1A] = lam[Q1] + p->mu_1 * fabs(N[Q1]);
     /* a reversal is a velocity below -vtol: right after a release the plunger
      * creeps out from rest and the step's error alone can dip below 0 */
     double vtol = 1e-6 * p->x_max * p->omega_end;
-    if (F->mode[Q2] == SLIDING) {
-        g[G_Q2_HIGH] = p->x_max - x[Q2];
-        g[G_V2] = v[Q2] + vtol;
+    for (int j = 0; j < 2; j++) {
+        int m = F->mode[j];
+        if (is_locked(m)) {
+            double mg[2];
+            margins(F, j, lam, N, mg);
+            g[G_LA + j] = mg[0];
+            g[G_LB + j] = mg[1];
+        } else {
+            g[G_V + j] = dir_of(m) * v[j] + vtol;
+            if (m == SLIDE_IN) g[G_LOW + j] = x[j];
+        }
     }
-    if (F->mode[Q2] == AT_TOP) g[G_L2B] = p->mu_2 * fabs(N[Q2]) - lam[Q2];
-    if (F->mode[Q1] == SLIDING) g[G_V1] = v[Q1] + vtol;
+    if (F->mode[Q2] == SLIDE_OUT) g[G_Q2_HIGH] = p->x_max - x[Q2];
     g[G_TRIP] = p->stroke - x[Q1];
     return RS_OK;
 }
 
 static void apply_modes(flex *F)
 {
-    for (int j = 0; j < 2; j++) rs_dyn_lock(F->s, j, F->mode[j] != SLIDING);
+    for (int j = 0; j < 2; j++) rs_dyn_lock(F->s, j, is_locked(F->mode[j]));
     for (int k = 0; k < 4; k++) rs_dyn_lock(F->s, GAP0 + k, !F->open[k]);
 }
 
-/* A lock whose margin is negative at (t, x, v) starts sliding: returns 1 if a mode changed. */
+/* With the locks of the current modes: a plunger lock or spring seat whose
+ * margin is negative at (t, x, v) lets go (a stuck plunger slides the way
+ * it is pushed).  Returns 1 if a mode changed, -1 on failure. */
 static int release_locks(flex *F, double t)
 {
     double lam[RS_DYN_MAX_Q], N[2];
     int changed = 0;
+    apply_modes(F);
     if (rs_dyn_accel(F->s, t, F->x, F->v, F->a, lam) != RS_OK) return -1;
     for (int k = 0; k < 4; k++)
         if (!F->open[k] && lam[GAP0 + k] < 0.0) F->open[k] = 1, changed = 1;
     normal_forces(F, t, F->x, F->v, N);
-    if (F->mode[Q2] == AT_BASE && lam[Q2] + F->p->mu_2 * fabs(N[Q2]) < 0.0) F->mode[Q2] = SLIDING, changed = 1;
-    if (F->mode[Q1] == AT_BASE && lam[Q1] + F->p->mu_1 * fabs(N[Q1]) < 0.0) F->mode[Q1] = SLIDING, changed = 1;
+    for (int j = 0; j < 2; j++) {
+        if (!is_locked(F->mode[j])) continue;
+        double mg[2];
+        margins(F, j, lam, N, mg);
+        if (mg[0] < 0.0) F->mode[j] = SLIDE_OUT, changed = 1;
+        else if (mg[1] < 0.0) F->mode[j] = SLIDE_IN, changed = 1;
+    }
     return changed;
 }
 
-/* Inelastic impact of the inner plunger on the top (restitution 0), with
- * the outer's seat as a second contact when the outer is on it: impulses
- * P >= 0 so that no contact approaches afterwards and each one with an
- * impulse ends at rest (docs/trip.md 7), with the velocity change M^-1 C^T P
- * of the whole system, spring nodes included. */
-static int impact(flex *F, rs_dyn_trip_result *r)
+/* Inelastic impact (restitution 0) of the plungers on their stops: at[j] =
+ * +1 on the base (a contact that pushes out), -1 at the top, 0 away.
+ * Impulses P >= 0 so that no contact approaches afterwards and each one with
+ * an impulse ends at rest (docs/trip.md 7, a two-contact complementarity
+ * problem by enumeration), with the velocity change M^-1 C^T P of the whole
+ * system, spring nodes included; the spring ends on their seats are held
+ * there during the impact.  The contacts with an impulse lock at their stop,
+ * the others leave it. */
+static int impact(flex *F, const int at[2], rs_dyn_trip_result *r)
 {
     rs_dyn *s = F->s;
-    int n = rs_dyn_size(s);
-    /* the plungers free, the spring ends on their seats held there during the impact */
-    if (rs_dyn_impulse_response(s, Q2, 2, F->dv2) != RS_OK || rs_dyn_impulse_response(s, Q1, 2, F->dv1) != RS_OK)
+    int n = rs_dyn_size(s), c[2], nc = 0;
+    double *dv[2] = {F->dv1, F->dv2};
+    for (int j = 0; j < 2; j++)
+        if (at[j]) c[nc++] = j;
+    if (rs_dyn_impulse_response(s, Q1, 2, F->dv1) != RS_OK || rs_dyn_impulse_response(s, Q2, 2, F->dv2) != RS_OK)
         return RS_ERR_NUMERIC;
-    double before = rs_dyn_kinetic(s, F->v);
-    /* contact 0: q2 at the top, impulse -P0 on q2; contact 1: q1 on its seat, +P1 on q1 */
-    int seat = F->mode[Q1] == AT_BASE;
-    double p0 = F->v[Q2] / F->dv2[Q2], p1 = 0.0;
-    double v1 = F->v[Q1] - p0 * F->dv2[Q1];
-    if (seat && v1 < 0.0) { /* both contacts: v2' = v2 - p0 dv2[q2] + p1 dv1[q2] = 0, v1' likewise */
-        double a11 = F->dv2[Q2], a12 = -F->dv1[Q2], a21 = F->dv2[Q1], a22 = -F->dv1[Q1];
-        double det = a11 * a22 - a12 * a21;
-        p0 = (F->v[Q2] * a22 - a12 * F->v[Q1]) / det;
-        p1 = (a11 * F->v[Q1] - a21 * F->v[Q2]) / det;
-        if (!(p0 >= 0.0 && p1 >= 0.0)) return RS_ERR_NUMERIC;
+    double before = rs_dyn_kinetic(s, F->v), vs = 1e-12 * F->p->x_max * F->p->omega_end;
+    for (int set = 1; set < (1 << nc); set++) {
+        int idx[2], m = 0;
+        for (int i = 0; i < nc; i++)
+            if (set & (1 << i)) idx[m++] = c[i];
+        /* n_a (v_a + sum_b n_b P_b dv_b[a]) = 0 for a in the set */
+        double w[2][2], rhs[2], P[2] = {0.0, 0.0};
+        for (int a = 0; a < m; a++) {
+            rhs[a] = -at[idx[a]] * F->v[idx[a]];
+            for (int b = 0; b < m; b++) w[a][b] = at[idx[a]] * at[idx[b]] * dv[idx[b]][idx[a]];
+        }
+        if (m == 1) {
+            P[0] = rhs[0] / w[0][0];
+        } else {
+            double det = w[0][0] * w[1][1] - w[0][1] * w[1][0];
+            P[0] = (rhs[0] * w[1][1] - w[0][1] * rhs[1]) / det;
+            P[1] = (w[0][0] * rhs[1] - w[1][0] * rhs[0]) / det;
+        }
+        int ok = 1;
+        for (int a = 0; a < m; a++) ok = ok && P[a] >= 0.0;
+        double vn[2] = {F->v[Q1], F->v[Q2]};
+        for (int a = 0; a < m; a++)
+            for (int j = 0; j < 2; j++) vn[j] += at[idx[a]] * P[a] * dv[idx[a]][j];
+        for (int i = 0; i < nc && ok; i++) ok = at[c[i]] * vn[c[i]] >= -vs || (set & (1 << i));
+        if (!ok) continue;
+        for (int a = 0; a < m; a++)
+            for (int k = 0; k < n; k++) F->v[k] += at[idx[a]] * P[a] * dv[idx[a]][k];
+        for (int i = 0; i < nc; i++) {
+            int j = c[i];
+            if (set & (1 << i)) {
+                F->v[j] = 0.0;
+                F->mode[j] = at[j] > 0 ? AT_BASE : AT_TOP;
+            } else if (at[j] * F->v[j] > 0.0) {
+                F->mode[j] = at[j] > 0 ? SLIDE_OUT : SLIDE_IN;
+            }
+        }
+        r->n_impacts++;
+        r->impact_loss += before - rs_dyn_kinetic(s, F->v);
+        return RS_OK;
     }
-    for (int k = 0; k < n; k++) F->v[k] += -p0 * F->dv2[k] + p1 * F->dv1[k];
-    F->v[Q2] = 0.0;
-    if (p1 > 0.0) F->v[Q1] = 0.0;
-    F->x[Q2] = F->p->x_max;
-    F->mode[Q2] = AT_TOP;
-    F->mode[Q1] = F->v[Q1] > 0.0 ? SLIDING : F->mode[Q1];
-    r->n_impacts++;
-    r->impact_loss += before - rs_dyn_kinetic(s, F->v);
-    return RS_OK;
+    return RS_ERR_NUMERIC;
 }
 
 /* Spring end k lands on its seat again: an inelastic impact that stops its
@@ -232,13 +285,6 @@ void rs_dyn_trip_result_free(rs_dyn_trip_result *r)
     r->n_samples = r->cap = 0;
 }
 
-static void unsupported(rs_diag *d, const char *what, double t, double w)
-{
-    rs_diag_error(d, NULL, 0, "trip",
-                  "flexible springs: %s at t = %.6g s (%.6g rpm); only the monotone sequence is "
-                  "modelled (docs/trip.md 13)", what, t, RPM(w));
-}
-
 int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_spring *inner,
                     const rs_dyn_flexible *fx_in, rs_dyn_trip_result *r, rs_diag *d)
 {
@@ -317,15 +363,22 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
     if (ch) {
         apply_modes(&F);
         if (rs_dyn_restart(s, 0.0, F.x, F.v) != RS_OK) goto done;
-        if (F.mode[Q2] == SLIDING) r->inner_lifted = 1;
-        if (F.mode[Q1] == SLIDING) r->outer_lifted = 1;
+        if (F.mode[Q2] == SLIDE_OUT) r->inner_lifted = 1;
+        if (F.mode[Q1] == SLIDE_OUT) r->outer_lifted = 1;
         for (int k = 0; k < 4; k++)
             if (F.open[k]) r->liftoff = 1, r->n_liftoffs++;
     }
     if ((st = push(&F, r, 0.0)) != RS_OK) goto done;
     for (;;) {
         int root = 0, fired[NROOT] = {0};
-        if ((st = rs_dyn_step(s, t_stop, &root, fired)) != RS_OK) goto done;
+        if ((st = rs_dyn_step(s, t_stop, &root, fired)) != RS_OK) {
+            if (r->n_reseats > 0 || r->n_landings > 0)
+                rs_diag_error(d, NULL, 0, "trip",
+                              "flexible springs: the run failed after %ld reseat(s) of the outer plunger and %ld "
+                              "landing(s) of a spring end; such non-monotone sequences are not verified with "
+                              "flexible springs (docs/trip.md 13.6)", r->n_reseats, r->n_landings);
+            goto done;
+        }
         t = rs_dyn_state(s, F.x, F.v);
         if ((st = push(&F, r, t)) != RS_OK) goto done;
         double w = omega_at(p, t);
@@ -334,13 +387,6 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
                 r->t_trip = t;
                 r->omega_trip = w;
                 st = RS_OK;
-                goto done;
-            }
-            if (fired[G_V2] || fired[G_V1] || fired[G_L2B]) {
-                unsupported(d, fired[G_L2B] ? "the inner plunger is pulled off the top"
-                               : fired[G_V2] ? "the inner plunger turns back"
-                                             : "the outer plunger turns back", t, w);
-                st = RS_ERR_NUMERIC;
                 goto done;
             }
             for (int k = 0; k < 4; k++) {
@@ -352,40 +398,46 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
                 }
                 if (fired[G_GAP + k] && (st = land(&F, k, r)) != RS_OK) goto done;
             }
-            if (fired[G_L2A]) {
-                F.mode[Q2] = SLIDING;
-                r->inner_lifted = 1;
-                r->omega_inner_lift = w;
-            }
-            if (fired[G_L1A]) {
-                F.mode[Q1] = SLIDING;
-                if (!r->outer_lifted) r->omega_outer_lift = w;
-                r->outer_lifted = 1;
-            }
-            if (fired[G_Q2_HIGH]) {
-                int was_seated = F.mode[Q1] == AT_BASE;
-                if ((st = impact(&F, r)) != RS_OK) {
-                    rs_diag_error(d, NULL, 0, "trip", "flexible springs: no consistent impact at t = %.9g s", t);
-                    goto done;
+            /* plungers: stops reached, velocity reversals, locks that let go */
+            int at[2] = {0, 0}, approach = 0, was[2] = {F.mode[Q1], F.mode[Q2]};
+            for (int j = 0; j < 2; j++) {
+                if (fired[G_LOW + j]) F.x[j] = 0.0;
+                if (fired[G_V + j]) {
+                    F.v[j] = 0.0;
+                    F.mode[j] = STUCK; /* tried first; release_locks lets it slide if it cannot hold */
                 }
-                r->inner_topped = 1;
-                r->omega_inner_top = w;
-                if (was_seated && F.mode[Q1] == SLIDING) {
-                    r->outer_lifted = 1;
-                    r->omega_outer_lift = w;
+                if (fired[G_LA + j]) F.mode[j] = SLIDE_OUT;
+                if (fired[G_LB + j]) F.mode[j] = SLIDE_IN;
+            }
+            if (fired[G_Q2_HIGH]) F.x[Q2] = p->x_max;
+            for (int j = 0; j < 2; j++) {
+                if (F.x[j] <= 0.0 && (F.mode[j] == AT_BASE || fired[G_LOW + j])) {
+                    F.x[j] = 0.0;
+                    at[j] = 1;
+                    approach |= F.v[j] < 0.0;
+                }
+                if (j == Q2 && F.x[j] >= p->x_max && (F.mode[j] == AT_TOP || fired[G_Q2_HIGH])) {
+                    at[j] = -1;
+                    approach |= F.v[j] > 0.0;
                 }
             }
+            if (approach && (st = impact(&F, at, r)) != RS_OK) {
+                rs_diag_error(d, NULL, 0, "trip", "flexible springs: no consistent impact at t = %.9g s", t);
+                goto done;
+            }
+            if (fired[G_Q2_HIGH] && !r->inner_topped) r->inner_topped = 1, r->omega_inner_top = w;
+            for (int pass = 0; pass < 3; pass++) {
+                int changed = release_locks(&F, t);
+                if (changed < 0) goto done;
+                if (!changed) break;
+            }
+            if (F.mode[Q2] == SLIDE_OUT && was[Q2] == AT_BASE && !r->inner_lifted)
+                r->inner_lifted = 1, r->omega_inner_lift = w;
+            if (F.mode[Q1] == SLIDE_OUT && was[Q1] == AT_BASE && !r->outer_lifted)
+                r->outer_lifted = 1, r->omega_outer_lift = w;
+            if (F.mode[Q1] == AT_BASE && was[Q1] != AT_BASE) r->n_reseats++;
             apply_modes(&F);
             if (rs_dyn_restart(s, t, F.x, F.v) != RS_OK) goto done;
-            if ((ch = release_locks(&F, t)) < 0) goto done;
-            if (ch) {
-                if (F.mode[Q1] == SLIDING && !r->outer_lifted) {
-                    r->outer_lifted = 1;
-                    r->omega_outer_lift = w;
-                }
-                apply_modes(&F);
-                if (rs_dyn_restart(s, t, F.x, F.v) != RS_OK) goto done;
-            }
             if ((st = push(&F, r, t)) != RS_OK) goto done;
         }
         if (t >= t_stop) {
