@@ -185,6 +185,7 @@ static const plausible ranges[] = {
     {"end_speed", RS_DIM_ANGULAR_SPEED, 0, 1e5, 0, "a shaft speed"},
     {"target", RS_DIM_ANGULAR_SPEED, 0, 1e5, 0, "a shaft speed"},
     {"acceleration", RS_DIM_ANGULAR_ACCEL, 1e-3, 1e6, 1, "a shaft acceleration"},
+    {"deceleration", RS_DIM_ANGULAR_ACCEL, 1e-3, 1e6, 0, "a shaft deceleration"},
     {"thread_pitch", RS_DIM_LENGTH, 1e-5, 0.1, 0, "a thread pitch"},
     {"turns", RS_DIM_NONE, -1e4, 1e4, 0, "a number of bushing turns"},
 };

@@ -33,6 +33,8 @@ typedef struct rs_trip_case {
     rs_trip_params params;     /* everything but the spring laws (set by the caller) */
     int n_accel;
     double *accel;             /* spindle.acceleration, one or more values [rad/s^2] */
+    int has_deceleration;
+    double deceleration;       /* spindle.deceleration after the trip [rad/s^2] (> 0 when given) */
     rs_spring_model spring_model;
     char included[4096];       /* files read through @include, resolved, comma-separated ("" none) */
     char curves[4096];         /* spring_model = "curves:FILE": FILE resolved */

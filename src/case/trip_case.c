@@ -17,7 +17,7 @@ static const char *const inner_keys[] = {"mass", "eccentricity", "travel", "fric
 static const char *const outer_keys[] = {"mass", "eccentricity", "stroke", "friction", "spring",
                                          "spring_inner_end", "density", "clearance", "guided_length",
                                          "diameter", NULL};
-static const char *const spindle_keys[] = {"start", "acceleration", "end_speed", NULL};
+static const char *const spindle_keys[] = {"start", "acceleration", "end_speed", "deceleration", NULL};
 static const char *const adjust_keys[] = {"thread_pitch", "turns", "target", NULL};
 static const char *const sim_keys[] = {"rtol", "output_step", "max_wall_time", "end_time", "creep_fraction", NULL};
 
@@ -332,6 +332,9 @@ static int read_spindle(rs_reader *r, const config_setting_t *root, rs_trip_case
           RS_OK;
     ok &= rs_cfg_values(r, g, "spindle", "acceleration", RS_DIM_ANGULAR_ACCEL, 1, 1, 0, &tc->accel,
                         &tc->n_accel) == RS_OK;
+    /* the run-down after the trip (rotspring trip --rundown; docs/trip.md 13) */
+    ok &= rs_cfg_quantity(r, g, "spindle", "deceleration", RS_DIM_ANGULAR_ACCEL, 0, 0, &tc->deceleration,
+                          &tc->has_deceleration) == RS_OK;
     if (!ok) return RS_ERR_INPUT;
     if (tc->n_accel > RS_TRIP_MAX_RUNS) {
         rs_diag_error(r->diag, RS_CFG_AT(r, config_setting_get_member(g, "acceleration")), "spindle.acceleration",

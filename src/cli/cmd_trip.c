@@ -11,6 +11,7 @@
 typedef struct {
     const char *case_path, *csv, *plot, *summary;
     int method;
+    int rundown; /* --rundown: the reset on run-down after the trip (docs/trip.md 13) */
 } trip_args;
 
 static int parse_args(int argc, char **argv, trip_args *a, rs_diag *d)
@@ -28,6 +29,8 @@ static int parse_args(int argc, char **argv, trip_args *a, rs_diag *d)
             if (!strcmp(arg, "--csv")) a->csv = val;
             if (!strcmp(arg, "--plot")) a->plot = val;
             if (!strcmp(arg, "--summary")) a->summary = val;
+        } else if (!strcmp(arg, "--rundown")) {
+            a->rundown = 1;
         } else if (arg[0] == '-' && arg[1]) {
             return rs_cli_usage_error(d, "trip", "unknown option \"%s\"", arg);
         } else if (!a->case_path) {
@@ -41,16 +44,53 @@ static int parse_args(int argc, char **argv, trip_args *a, rs_diag *d)
         return rs_cli_usage_error(d, "trip", "--plot expects a .png, .svg or .pdf file (got \"%s\")", a->plot);
     if ((a->csv || a->plot) && !(a->method & RS_METHOD_DYNAMIC))
         return rs_cli_usage_error(d, "trip", "--csv and --plot need the dynamic method (the trajectory)");
+    if (a->rundown && !(a->method & RS_METHOD_DYNAMIC))
+        return rs_cli_usage_error(d, "trip", "--rundown needs the dynamic method: the run-down starts from the "
+                                             "simulated trip");
     return RS_OK;
 }
 
-/* The Fig. 13b file beside the --plot figure: x.png -> x_beta.png. */
-static void beta_figure(char *path, size_t len, const char *plot)
+/* The sibling of the --plot figure: x.png -> x<suffix>.png (suffix "_beta", "_reset"). */
+static void sibling_figure(char *path, size_t len, const char *plot, const char *suffix)
 {
     rs_plot_sibling(path, len, plot, "");
-    strncat(path, "_beta", len - strlen(path) - 1);
+    strncat(path, suffix, len - strlen(path) - 1);
     const char *ext = strrchr(plot, '.');
     strncat(path, ext ? ext : ".png", len - strlen(path) - 1);
+}
+
+/* The Fig. 13b file beside the --plot figure: x.png -> x_beta.png. */
+static void beta_figure(char *path, size_t len, const char *plot) { sibling_figure(path, len, plot, "_beta"); }
+
+/* The deceleration of the run-down: spindle.deceleration, or the (first)
+ * acceleration; RS_ERR_INPUT when neither is positive. */
+static int rundown_deceleration(const rs_trip_case *tc, double *decel, rs_diag *d)
+{
+    *decel = tc->has_deceleration ? tc->deceleration : tc->params.beta;
+    if (*decel > 0.0) return RS_OK;
+    rs_diag_error(d, NULL, 0, "spindle.deceleration",
+                  "is required by --rundown when spindle.acceleration is 0 (its default): the run-down must slow down");
+    return RS_ERR_INPUT;
+}
+
+/* Static resets and the run-down from the simulated trip speed; prints them. */
+static int rundown(const rs_trip_case *tc, double decel, const rs_trip_static *st, const rs_trip_result *r,
+                   rs_trip_reset_static *rst, rs_trip_rundown *rd, rs_trip_traj *traj, rs_diag *d)
+{
+    int first = d->n;
+    rs_trip_reset_statics(&tc->params, decel, rst, d);
+    int status = rs_trip_rundown_run(&tc->params, r->omega_trip, decel, rd, traj, d);
+    if (status < 0 && status != RS_ERR_PHYSICS) return status;
+    rs_trip_reset_view v = {rst, rd};
+    rs_trip_print_reset(stdout, st, r, &v);
+    if (rd->status != RS_OK) {
+        /* exit 5 (a physics refusal): an error line, by the rule */
+        rs_diag_error(d, tc->path, 0, "spindle", "the plungers did not reset on the run-down: %s",
+                      rs_strerror(rd->status));
+        return RS_NO_TRIP;
+    }
+    rs_diag_demote(d, first);
+    return RS_OK;
 }
 
 /* Trip speed against spindle acceleration (Fig. 13b) for a case with several. */
@@ -98,16 +138,25 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_trip_case tc;
     status = rs_trip_case_load(a.case_path, NULL, 0, &tc, d);
     if (status != RS_OK) return status;
+    double decel = 0.0;
+    if (a.rundown && (status = rundown_deceleration(&tc, &decel, d)) != RS_OK) {
+        rs_trip_case_free(&tc);
+        return status;
+    }
     rs_cli_io io;
     memset(&io, 0, sizeof io);
     rs_cli_io_trip_inputs(&io, &tc);
     rs_cli_io_output(&io, "--csv", a.csv);
     rs_cli_io_output(&io, "--summary", a.summary);
     rs_cli_io_figure(&io, "--plot", a.plot);
-    char beta[4200];
+    char beta[4200], loop[4200];
     if (a.plot && tc.n_accel > 1) {
         beta_figure(beta, sizeof beta, a.plot);
         rs_cli_io_figure(&io, "--plot (Fig. 13b)", beta);
+    }
+    if (a.plot && a.rundown) {
+        sibling_figure(loop, sizeof loop, a.plot, "_reset");
+        rs_cli_io_figure(&io, "--plot (hysteresis loop)", loop);
     }
     status = rs_cli_io_check(&io, d);
     if (status != RS_OK) {
@@ -117,8 +166,16 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_cli_laws laws;
     memset(&laws, 0, sizeof laws);
     status = rs_cli_trip_laws(&tc, &laws, d);
-    rs_trip_traj traj;
+    rs_trip_traj traj, traj_down;
     rs_trip_traj_init(&traj);
+    rs_trip_traj_init(&traj_down);
+    rs_trip_reset_static rst;
+    rs_trip_rundown rd;
+    rs_trip_reset_view reset = {&rst, &rd};
+    memset(&rst, 0, sizeof rst);
+    memset(&rd, 0, sizeof rd);
+    rst.status = rd.status = RS_ERR_PHYSICS; /* not run (no trip): empty summary cells */
+    int have_reset = 0;
     rs_trip_static st;
     rs_trip_estimate e;
     rs_trip_result r;
@@ -134,24 +191,36 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
             /* exit 5 (a physics refusal): an error line, by the rule */
             rs_diag_error(d, tc.path, 0, "spindle", "the plungers did not trip: %s",
                             rs_trip_status_text(&tc.params, r.status));
+        else if (a.rundown) {
+            status = rundown(&tc, decel, &st, &r, &rst, &rd, (a.csv || a.plot) ? &traj_down : NULL, d);
+            have_reset = rd.status == RS_OK;
+            if (status == RS_NO_TRIP) status = RS_OK; /* outputs still written; exit 5 below */
+        }
     }
     if (status == RS_OK && a.summary) {
         status = rs_trip_write_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL,
-                                       a.method & RS_METHOD_DYNAMIC ? &r : NULL, d);
+                                       a.method & RS_METHOD_DYNAMIC ? &r : NULL, a.rundown ? &reset : NULL, d);
         if (status == RS_OK) fprintf(stderr, "Summary written to %s\n", rs_cli_out_name(a.summary));
     }
     if (status == RS_OK && a.csv) {
-        status = rs_trip_write_traj(a.csv, &traj, d);
-        if (status == RS_OK) fprintf(stderr, "Trajectory written to %s (%zu samples)\n", rs_cli_out_name(a.csv), traj.n);
+        status = rs_trip_write_traj(a.csv, &traj, a.rundown ? &traj_down : NULL, r.t_trip, d);
+        if (status == RS_OK)
+            fprintf(stderr, "Trajectory written to %s (%zu samples)\n", rs_cli_out_name(a.csv), traj.n + traj_down.n);
     }
     if (status == RS_OK && a.plot) {
         status = rs_trip_plot_traj(a.plot, &tc, &r, &traj, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }
+    if (status == RS_OK && a.plot && have_reset) {
+        status = rs_trip_plot_reset(loop, &tc, &st, &r, &traj, &reset, &traj_down, d);
+        if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", loop);
+    }
     if (status == RS_OK && tc.n_accel > 1) status = beta_table(&tc, a.method, a.plot, d);
     /* no trip (or a spring's critical speed) is a physics refusal: exit 5 */
     if (status == RS_OK && (a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK) status = r.status;
+    if (status == RS_OK && a.rundown && !have_reset) status = RS_NO_TRIP;
     rs_trip_traj_free(&traj);
+    rs_trip_traj_free(&traj_down);
     rs_cli_laws_free(&laws);
     rs_trip_case_free(&tc);
     return status;

@@ -50,8 +50,10 @@ static const cli_command commands[] = {
      "                 (a table for spring_model = \"curves:FILE\"; progress on stderr when it\n"
      "                 is a terminal, or always with --progress)\n"},
     {"trip", rs_cmd_trip,
-     "trip CASE [--method paper|dynamic|both] [--csv FILE] [--plot FILE] [--summary FILE]\n"
-     "                 static onsets, sequence and trip speed of a trip case\n"},
+     "trip CASE [--method paper|dynamic|both] [--csv FILE] [--plot FILE] [--summary FILE] [--rundown]\n"
+     "                 static onsets, sequence and trip speed of a trip case; --rundown: then the\n"
+     "                 run-down at spindle.deceleration (default: the acceleration) and the reset\n"
+     "                 speeds, the hysteresis and (with --plot) the loop FILE_reset.png\n"},
     {"sweep", rs_cmd_sweep,
      "sweep CASE --set KEY=FROM:TO:STEPS [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against any numeric setting (e.g. spindle.acceleration,\n"
@@ -82,8 +84,8 @@ static const char exit_codes[] =
     "  4  I/O error (cannot write an output or stdout, an output onto a device/FIFO/folder,\n"
     "     gnuplot missing)\n"
     "  5  physics refusal: trip: the plungers do not trip in the simulated range or a spring\n"
-    "     reaches its critical speed; adjust: no bushing setting gives the target;\n"
-    "     verify --vtk-speed at or past the critical speed\n";
+    "     reaches its critical speed, or (--rundown) do not reset by standstill; adjust: no\n"
+    "     bushing setting gives the target; verify --vtk-speed at or past the critical speed\n";
 
 static void print_help(FILE *f)
 {

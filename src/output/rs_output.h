@@ -134,15 +134,36 @@ void rs_trip_print_environment(FILE *f, const rs_trip_case *tc);
 void rs_trip_print_statics(FILE *f, const rs_trip_case *tc, const rs_trip_static *st);
 /* Trip speed by the paper's estimate and the simulation (either may be NULL). */
 void rs_trip_print_result(FILE *f, const rs_trip_params *p, const rs_trip_estimate *e, const rs_trip_result *r);
+/* The run-down after the trip (trip --rundown, docs/trip.md 13). */
+typedef struct rs_trip_reset_view {
+    const rs_trip_reset_static *st; /* static resets */
+    const rs_trip_rundown *rd;      /* the simulated run-down from the dynamic trip speed */
+} rs_trip_reset_view;
 /* key,value,unit rows (inner_onset_rpm, pair_seated_onset_rpm, pair_at_top_onset_rpm,
- * paper_trip_rpm, dynamic_trip_rpm, sequence, ...); e or r may be NULL. */
+ * paper_trip_rpm, dynamic_trip_rpm, sequence, ...); e, r or reset may be NULL (reset:
+ * the rows of rs_trip_reset_summary_rows). */
 int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
-                          const rs_trip_estimate *e, const rs_trip_result *r, rs_diag *d);
-/* Trajectory CSV: t_s,speed_rpm,q1_m,q2_m,q1dot_m_s,q2dot_m_s,stage,event. */
-int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d);
+                          const rs_trip_estimate *e, const rs_trip_result *r, const rs_trip_reset_view *reset,
+                          rs_diag *d);
+/* Trajectory CSV: t_s,speed_rpm,q1_m,q2_m,q1dot_m_s,q2dot_m_s,stage,event; with a run-down
+ * (down not NULL) also its rows, t shifted by t_down (the trip time), and a column phase
+ * (run_up, run_down). */
+int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, const rs_trip_traj *down, double t_down,
+                       rs_diag *d);
 /* Fig. 13a: plunger lifts against spindle speed with the stage boundaries. */
 int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_result *r, const rs_trip_traj *tr,
                       rs_diag *d);
+/* ---- reset on run-down (src/output/reset_out.c) ---- */
+#include "rs_csv.h"
+/* The static resets and the simulated run-down: what comes back at what speed. */
+void rs_trip_print_reset(FILE *f, const rs_trip_static *st, const rs_trip_result *r, const rs_trip_reset_view *v);
+/* Summary rows: reset_rpm, inner_reset_rpm, static_reset_rpm, static_inner_reset_rpm,
+ * quasi_static_reset_rpm, hysteresis_rpm, quasi_static_hysteresis_rpm, ... */
+void rs_trip_reset_summary_rows(rs_csv *w, const rs_trip_static *st, const rs_trip_result *r,
+                                const rs_trip_reset_view *v);
+/* The hysteresis loop: q1 and q2 against speed on the run-up (up) and run-down (down). */
+int rs_trip_plot_reset(const char *path, const rs_trip_case *tc, const rs_trip_static *st, const rs_trip_result *r,
+                       const rs_trip_traj *up, const rs_trip_reset_view *v, const rs_trip_traj *down, rs_diag *d);
 
 /* ---- VTK (src/output/vtk.c) ---- */
 #include "rs_model.h"

@@ -183,7 +183,8 @@ static void kv_text(rs_csv *w, const char *key, const char *value)
 }
 
 int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
-                          const rs_trip_estimate *e, const rs_trip_result *r, rs_diag *d)
+                          const rs_trip_estimate *e, const rs_trip_result *r, const rs_trip_reset_view *reset,
+                          rs_diag *d)
 {
     rs_outfile o;
     if (rs_outfile_open(&o, path, d) != RS_OK) return RS_ERR_IO;
@@ -221,21 +222,27 @@ int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_tri
         kv(&w, "outer_lift_rpm", rpm(r->omega_outer_lift), r->outer_lifted, "rpm");
         kv(&w, "outer_reseats", r->n_reseats, 1, "");
     }
+    if (reset) rs_trip_reset_summary_rows(&w, st, r, reset);
     return rs_outfile_commit(&o, d);
 }
 
 static const char *const traj_columns[] = {"t_s",       "speed_rpm", "q1_m",  "q2_m",
                                            "q1dot_m_s", "q2dot_m_s", "stage", "event"};
 
-int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d)
+static const char *const traj_columns_rundown[] = {"t_s",       "speed_rpm", "q1_m",  "q2_m", "q1dot_m_s",
+                                                   "q2dot_m_s", "stage",     "event", "phase"};
+
+int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, const rs_trip_traj *down, double t_down,
+                       rs_diag *d)
 {
     rs_outfile o;
     if (rs_outfile_open(&o, path, d) != RS_OK) return RS_ERR_IO;
     rs_csv w;
-    rs_csv_begin(&w, o.f, 8, traj_columns);
-    for (size_t i = 0; i < tr->n; i++) {
-        const rs_trip_sample *s = &tr->s[i];
-        rs_csv_num(&w, s->t, 1);
+    rs_csv_begin(&w, o.f, down ? 9 : 8, down ? traj_columns_rundown : traj_columns);
+    size_t n_up = tr->n, n = n_up + (down ? down->n : 0);
+    for (size_t i = 0; i < n; i++) {
+        const rs_trip_sample *s = i < n_up ? &tr->s[i] : &down->s[i - n_up];
+        rs_csv_num(&w, s->t + (i < n_up ? 0.0 : t_down), 1);
         rs_csv_num(&w, rpm(s->omega), 1);
         rs_csv_num(&w, s->q1, 1);
         rs_csv_num(&w, s->q2, 1);
@@ -243,6 +250,7 @@ int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d)
         rs_csv_num(&w, s->q2dot, 1);
         rs_csv_text(&w, rs_trip_stage_name((rs_trip_stage)s->stage));
         rs_csv_int(&w, s->event);
+        if (down) rs_csv_text(&w, i < n_up ? "run_up" : "run_down");
         rs_csv_end_row(&w);
     }
     return rs_outfile_commit(&o, d);

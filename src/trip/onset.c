@@ -71,16 +71,11 @@ static void fixed_point(onset_ctx *c, rs_trip_onset *o)
     }
 }
 
-/* First root of the balance in omega: scan for a sign change below the
- * critical speed, then Brent. */
-static int solve_onset(const rs_trip_params *p, trip_onset_kind kind, double q1, double q2,
-                       double g_along, rs_trip_onset *o)
+int trip_first_root(trip_fn f, void *ctx, double wc, rs_trip_onset *o)
 {
-    onset_ctx c = {p, kind, q1, q2, g_along, 0.0, 0};
-    double wc = trip_critical_speed(p);
     double g0, g;
     memset(o, 0, sizeof *o);
-    int st = onset_fn(0.0, &c, &g0);
+    int st = f(0.0, ctx, &g0);
     if (st != RS_OK) return o->status = st;
     if (g0 >= 0.0) return o->status = RS_ERR_PHYSICS; /* moves at rest */
     double wlo = 0.0, glo = g0, whi = 0.0, ghi = 0.0;
@@ -94,7 +89,7 @@ static int solve_onset(const rs_trip_params *p, trip_onset_kind kind, double q1,
             w = SCAN_LOW * pow(SCAN_RATIO, i - 1);
             if (w > SCAN_HIGH) break;
         }
-        st = onset_fn(w, &c, &g);
+        st = f(w, ctx, &g);
         if (st == RS_CRITICAL) break;
         if (st != RS_OK) return o->status = st;
         if (g >= 0.0) {
@@ -107,13 +102,22 @@ static int solve_onset(const rs_trip_params *p, trip_onset_kind kind, double q1,
         glo = g;
     }
     if (!found) return o->status = (wc > 0.0 ? RS_CRITICAL : RS_ERR_PHYSICS);
-    st = trip_brent(onset_fn, &c, wlo, whi, glo, ghi, RS_TRIP_ROOT_RTOL, &o->omega, &o->iterations);
+    st = trip_brent(f, ctx, wlo, whi, glo, ghi, RS_TRIP_ROOT_RTOL, &o->omega, &o->iterations);
     if (st != RS_OK) {
         o->omega = 0.0;
         return o->status = st;
     }
-    st = onset_fn(o->omega, &c, &o->residual);
-    if (st != RS_OK) return o->status = st;
+    st = f(o->omega, ctx, &o->residual);
+    return o->status = st;
+}
+
+/* First root of the balance in omega (trip_first_root), and the paper's
+ * fixed point beside it. */
+static int solve_onset(const rs_trip_params *p, trip_onset_kind kind, double q1, double q2,
+                       double g_along, rs_trip_onset *o)
+{
+    onset_ctx c = {p, kind, q1, q2, g_along, 0.0, 0};
+    if (trip_first_root(onset_fn, &c, trip_critical_speed(p), o) != RS_OK) return o->status;
     o->liftoff = c.liftoff;
     fixed_point(&c, o);
     return o->status = RS_OK;

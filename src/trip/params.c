@@ -79,10 +79,16 @@ int rs_trip_check(const rs_trip_params *p, rs_diag *d)
          "must lie above the inward end (got %.6g mm <= %.6g mm)", p->z1_out * 1e3, p->z1_in * 1e3);
     NEED(p->omega_0 >= 0.0, "spindle.start", "must not be negative (got %.6g rpm)",
          p->omega_0 / RS_RPM);
-    NEED(p->beta >= 0.0, "spindle.acceleration",
-         "must not be negative (got %.6g rad/s^2): the trip model runs up, not down", p->beta);
-    NEED(p->omega_end == 0.0 || p->omega_end > p->omega_0, "spindle.end_speed",
-         "must exceed the start speed (got %.6g rpm)", p->omega_end / RS_RPM);
+    if (p->rundown) { /* beta = -spindle.deceleration; omega_end 0 runs down to standstill */
+        NEED(p->beta <= 0.0, "spindle.deceleration", "must not be negative (got %.6g rad/s^2)", -p->beta);
+        NEED(p->omega_end < p->omega_0, "spindle.end_speed",
+             "must lie below the speed a run-down starts from (got %.6g rpm)", p->omega_end / RS_RPM);
+    } else {
+        NEED(p->beta >= 0.0, "spindle.acceleration",
+             "must not be negative (got %.6g rad/s^2): the trip model runs up, not down", p->beta);
+        NEED(p->omega_end == 0.0 || p->omega_end > p->omega_0, "spindle.end_speed",
+             "must exceed the start speed (got %.6g rpm)", p->omega_end / RS_RPM);
+    }
     NEED(p->t_end >= 0.0, "simulation.end_time", "must not be negative (got %.6g s)", p->t_end);
     NEED(p->dt_out >= 0.0, "simulation.output_step", "must not be negative (got %.6g s)", p->dt_out);
     NEED(p->rtol == 0.0 || (p->rtol >= RS_TRIP_RTOL_MIN && p->rtol <= RS_TRIP_RTOL_MAX), "simulation.rtol",

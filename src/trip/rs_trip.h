@@ -122,6 +122,10 @@ typedef struct rs_trip_params {
                                its static barrier, find the beta -> 0 trip speed by a slow
                                ramp (default 1; -1 turns it off) */
     rs_trip_environment env; /* all zero: dry, no gravity, no whirl */
+    int rundown;            /* 1: a run-down (reset.c): start tripped, at rest with q1 = H against
+                               the outer plunger's stop and q2 = x_max, with beta <= 0, and end
+                               (RS_OK) when both are back on their seats; omega_end (default 0,
+                               standstill) lies below omega_0; no statics are solved */
 } rs_trip_params;
 
 /* Zero p (no springs set) and leave every run-control field at its default. */
@@ -281,7 +285,8 @@ void rs_trip_traj_free(rs_trip_traj *tr); /* frees s, zeroes the struct */
 
 typedef struct rs_trip_result {
     int status;                         /* RS_OK (tripped), RS_NO_TRIP, RS_CRITICAL, or a failure */
-    double t_trip, omega_trip;          /* q1 = H reached [s], [rad/s] */
+    double t_trip, omega_trip;          /* q1 = H reached [s], [rad/s]; in a run-down: both
+                                           plungers back on their seats */
     int stage_reached[RS_STAGE_COUNT];  /* 1 when the stage was entered */
     double t_stage[RS_STAGE_COUNT];     /* its latest entry [s] (0 when not reached): the
                                            first one unless the plungers fell back, e.g.
@@ -322,6 +327,67 @@ const rs_trip_static *rs_trip_get_static(const rs_trip *t);
  * (RS_ERR_NUMERIC).  traj may be NULL; otherwise samples are appended.
  * Returns r->status; every number in r is finite.  May be called again. */
 int rs_trip_run(rs_trip *t, rs_trip_result *r, rs_trip_traj *traj);
+
+/* ---- reset on run-down (reset.c, docs/trip.md section 13) -------------------
+ * After the trip the spindle slows down at delta = spindle.deceleration.  The
+ * bolt starts tripped and at rest: the outer plunger against its stop at
+ * q1 = H (the trip lever is taken not to latch it), the inner plunger at the
+ * top of its cavity, q2 = x_max.  A static reset is a balance at rest, "net
+ * outward force + Coulomb friction = 0": the motion is inward now, so friction
+ * holds the plunger out, where on the run-up it held it in; the normal force
+ * is the Euler force mu m delta rho.  Roots as for the onsets (first sign
+ * change above 0, Brent to RS_TRIP_ROOT_RTOL); a balance is "held" above it. */
+typedef struct rs_trip_reset_static {
+    double decel;                /* delta [rad/s^2] */
+    rs_trip_onset pair_stroke;   /* pair (inner at the top) held at its stop q1 = H: the
+                                    pair_stroke onset with the friction reversed */
+    rs_trip_onset pair_seat;     /* the same balance at q1 = 0: pair_top reversed */
+    rs_trip_onset inner_top;     /* inner (outer seated) held at the top: inner_top reversed */
+    rs_trip_onset inner_seat;    /* the same at q2 = 0: the inner onset reversed */
+    rs_trip_onset inner_top_out; /* inner held at the top with the outer still at its stop */
+    double outer;   /* outer back on its seat with the inner at the top: min(pair_stroke,
+                       pair_seat), the speed below which the pair is driven in over the
+                       whole stroke [rad/s] */
+    double inner;   /* inner back on its seat, outer seated: min(inner_top, inner_seat) [rad/s] */
+    int inner_first;        /* 1: the tripped bolt first lets the inner go (inner_top_out
+                               above pair_stroke); 0: the pair leaves its stop first */
+    double release;         /* where the tripped bolt starts to come back:
+                               max(pair_stroke, inner_top_out) [rad/s] */
+    double outer_alone;     /* net inward drive on the outer plunger alone at its stop just
+                               after the inner leaves the top, at release (inner_first; > 0:
+                               it follows at once) [N] */
+    int chain;              /* 1: the quasi-static (delta -> 0) resets below are known: the pair
+                               leaves its stop first (inner_first = 0), then the end points decide
+                               for the built-in laws (affine net forces at fixed speed) */
+    double qs_outer, qs_inner; /* quasi-static reset speeds of the outer and the inner: outer,
+                               and min(outer, inner) [rad/s]; 0 unless chain */
+    int status;             /* RS_OK when all five balances were solved */
+} rs_trip_reset_static;
+
+/* The static resets of p (which must pass rs_trip_check) at deceleration
+ * decel >= 0.  Returns s->status; messages in d. */
+int rs_trip_reset_statics(const rs_trip_params *p, double decel, rs_trip_reset_static *s, rs_diag *d);
+
+typedef struct rs_trip_rundown {
+    int status;                  /* RS_OK: both back on their seats; RS_NO_TRIP: not by
+                                    standstill (or the given end); a failure */
+    double omega_start, decel;   /* [rad/s], [rad/s^2] */
+    int outer_left, inner_left;  /* the outer left its stop, the inner the top */
+    double t_outer_leaves, omega_outer_leaves; /* first time q1 < H [s], [rad/s] */
+    double t_inner_leaves, omega_inner_leaves; /* first time q2 < x_max */
+    int outer_reset, inner_reset;              /* these plungers came back onto their seats */
+    double t_outer_reset, omega_outer_reset;   /* q1 last arrives at 0 [s], [rad/s] */
+    double t_inner_reset, omega_inner_reset;   /* q2 last arrives at 0 */
+    rs_trip_result run;          /* the simulation's counters (t_trip: the end of the reset) */
+} rs_trip_rundown;
+
+/* Simulate the run-down of p (its run-up parameters; beta, omega_0 and
+ * omega_end are replaced) from omega_start at deceleration decel >= 0 (0: a
+ * constant speed for p->t_end, or RS_TRIP_HOLD_TIME) until both plungers are
+ * back on their seats.  traj (may be NULL) gets the samples, t from the
+ * run-down's start.  Returns r->status. */
+int rs_trip_rundown_run(const rs_trip_params *p, double omega_start, double decel, rs_trip_rundown *r,
+                        rs_trip_traj *traj, rs_diag *d);
 
 /* What the lower speed limit of p's spring laws is, for messages: "a spring's
  * critical speed" or "the top speed of a spring's curve table". */

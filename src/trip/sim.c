@@ -148,7 +148,8 @@ static int eval_roots(rs_trip *T, double t, const double *yv, double *g)
     } else {
         lock_margins(T, TRIP_Q1, &f, lam, &g[G_L1A], &g[G_L1B]);
     }
-    g[G_TRIP] = T->p.stroke - yv[0];
+    /* run-down: q1 = H is the outer plunger's stop, not a trip (reset.c) */
+    g[G_TRIP] = T->p.rundown && T->locked[TRIP_Q1] ? 1.0 : T->p.stroke - yv[0];
     /* thresholds watch both ways: the stage time is the last entry */
     for (int j = 0; j < 2; j++) {
         double x = yv[j] - T->eps[j];
@@ -261,11 +262,12 @@ static int resolve(rs_trip *T, double t, double *yv, const int forced[2], const 
      * a DOF locked at a stop stays exactly there (the Newton corrections of
      * the locked rows are zero only up to rounding) */
     for (int j = 0; j < 2; j++)
-        if (T->locked[j] && T->stop[j] != STOP_MID) q[j] = T->stop[j] == STOP_LOW ? 0.0 : p->x_max;
+        if (T->locked[j] && T->stop[j] != STOP_MID) q[j] = T->stop[j] == STOP_LOW ? 0.0 : T->xs[j];
     if (q[TRIP_Q1] < 0.0) q[TRIP_Q1] = 0.0;
+    if (p->rundown && q[TRIP_Q1] > p->stroke) q[TRIP_Q1] = p->stroke;
     if (q[TRIP_Q2] < 0.0) q[TRIP_Q2] = 0.0;
     if (q[TRIP_Q2] > p->x_max) q[TRIP_Q2] = p->x_max;
-    at[TRIP_Q1] = q[TRIP_Q1] == 0.0 ? STOP_LOW : STOP_MID;
+    at[TRIP_Q1] = q[TRIP_Q1] == 0.0 ? STOP_LOW : (p->rundown && q[TRIP_Q1] == p->stroke ? STOP_HIGH : STOP_MID);
     at[TRIP_Q2] = q[TRIP_Q2] == 0.0 ? STOP_LOW : (q[TRIP_Q2] == p->x_max ? STOP_HIGH : STOP_MID);
     /* impacts */
     int approach = 0;
@@ -403,7 +405,7 @@ static int push(rs_trip *T, rs_trip_traj *tr, double t, const double *yv, int ev
     double y[4] = {yv[0], yv[1], yv[2], yv[3]};
     for (int j = 0; j < 2; j++) /* a locked DOF is exactly at rest (rounding aside) */
         if (T->locked[j]) {
-            if (T->stop[j] != STOP_MID) y[j] = T->stop[j] == STOP_LOW ? 0.0 : T->p.x_max;
+            if (T->stop[j] != STOP_MID) y[j] = T->stop[j] == STOP_LOW ? 0.0 : T->xs[j];
             y[2 + j] = 0.0;
         }
     s->t = t;
@@ -471,7 +473,7 @@ const rs_trip_static *rs_trip_get_static(const rs_trip *T) { return &T->st; }
 static void refine_by_ramp(rs_trip *T)
 {
     rs_trip_static *s = &T->st;
-    if (T->p.quasi_static_ramp < 0 || s->status != RS_OK || s->sequence != RS_SEQ_INNER_FIRST ||
+    if (T->p.rundown || T->p.quasi_static_ramp < 0 || s->status != RS_OK || s->sequence != RS_SEQ_INNER_FIRST ||
         !s->inner_snaps || !(s->omega_trip > s->inner.omega * (1.0 + 1e-9)) || T->p.env.gravity > 0.0)
         return;
     rs_trip_result r;
@@ -495,11 +497,11 @@ rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
     T->p = *p;
     T->d = d;
     rs_trip_params *q = &T->p;
-    rs_trip_statics(q, &T->st, d);
+    if (!q->rundown) rs_trip_statics(q, &T->st, d); /* a run-down has its own (reset.c) */
     if (q->quasi_static_ramp == 0) q->quasi_static_ramp = 1;
 
-    /* defaults */
-    if (q->omega_end == 0.0) {
+    /* defaults (a run-down ends at standstill unless omega_end says otherwise) */
+    if (q->omega_end == 0.0 && !q->rundown) {
         const rs_trip_onset *on[3] = {&T->st.inner, &T->st.pair_seated, &T->st.pair_top};
         double hi = 0.0;
         const rs_trip_band *band[3] = {&T->st.inner_band, &T->st.pair_seated_band, &T->st.pair_top_band};
@@ -514,7 +516,7 @@ rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
         }
         q->omega_end = fmax(2.0 * hi, 1.01 * q->omega_0);
     }
-    if (q->beta > 0.0) {
+    if (q->beta != 0.0) {
         double t_ramp = (q->omega_end - q->omega_0) / q->beta;
         q->t_end = q->t_end > 0.0 ? fmin(q->t_end, t_ramp) : t_ramp;
     } else if (q->t_end == 0.0) {
@@ -684,17 +686,22 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
                       RPM(p->omega_0), rs_trip_limit_name(p), RPM(wc));
         return r->status = RS_CRITICAL;
     }
-    /* start at rest on both seats; the first resolve decides what moves */
+    /* start at rest on both seats, or for a run-down tripped: both at their
+     * stops (q1 = H, q2 = x_max); the first resolve decides what moves */
     N_VConst(0.0, T->y);
+    if (p->rundown) {
+        yv[0] = p->stroke;
+        yv[1] = p->x_max;
+    }
     T->locked[0] = T->locked[1] = 1;
-    T->stop[0] = T->stop[1] = STOP_LOW;
+    T->stop[0] = T->stop[1] = p->rundown ? STOP_HIGH : STOP_LOW;
     T->dir[0] = T->dir[1] = 0;
-    T->thr_above[0] = T->thr_above[1] = 0;
+    T->thr_above[0] = T->thr_above[1] = p->rundown;
     T->liftoff_warned = 0;
     T->cv_msg[0] = '\0';
-    enter_stage(T, r, RS_STAGE_REST, 0.0);
+    enter_stage(T, r, p->rundown ? RS_STAGE_BOTH : RS_STAGE_REST, 0.0);
     {
-        int none[2] = {0, 0}, seated[2] = {1, 1};
+        int none[2] = {0, 0}, seated[2] = {!p->rundown, !p->rundown};
         if ((st = resolve(T, 0.0, yv, none, none, r, &ev)) != RS_OK) goto done;
         track(T, r, seated, yv, 0.0);
     }
@@ -746,7 +753,7 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
                     ev |= RS_TRIP_EV_STAGE;
                 }
             }
-            if (fired[G_TRIP]) {
+            if (fired[G_TRIP] && !p->rundown) {
                 yv[0] = p->stroke;
                 r->t_trip = t;
                 r->omega_trip = speed_at(T, t);
@@ -757,6 +764,7 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
             if (fired[G_Q2_LOW]) yv[1] = 0.0;
             if (fired[G_Q2_HIGH]) yv[1] = p->x_max;
             if (fired[G_Q1_LOW]) yv[0] = 0.0;
+            if (fired[G_TRIP]) yv[0] = p->stroke; /* run-down: back against the stop */
             if (fired[G_L2A]) forced[TRIP_Q2] = 1;
             if (fired[G_L2B]) forced[TRIP_Q2] = -1;
             if (fired[G_L1A]) forced[TRIP_Q1] = 1;
@@ -765,7 +773,7 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
             vel_zero[TRIP_Q1] = fired[G_V1];
             int was_seated[2], mode_ev = 0;
             for (int j = 0; j < 2; j++) was_seated[j] = T->locked[j] && T->stop[j] == STOP_LOW;
-            int touched = fired[G_Q2_LOW] || fired[G_Q2_HIGH] || fired[G_Q1_LOW] || fired[G_V1] ||
+            int touched = fired[G_Q2_LOW] || fired[G_Q2_HIGH] || fired[G_Q1_LOW] || fired[G_TRIP] || fired[G_V1] ||
                           fired[G_V2] || fired[G_L1A] || fired[G_L1B] || fired[G_L2A] ||
                           fired[G_L2B];
             if (touched) {
@@ -775,6 +783,11 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
             }
             ev |= mode_ev;
             if ((st = push(T, traj, t, yv, ev)) != RS_OK) goto done;
+            if (p->rundown && stage_of(T, yv) == RS_STAGE_REST) { /* reset: both back on their seats */
+                r->t_trip = t;
+                r->omega_trip = speed_at(T, t);
+                goto done; /* st is RS_OK */
+            }
             if (touched) {
                 if (CVodeReInit(T->cv, t, T->y) != CV_SUCCESS ||
                     CVodeSetStopTime(T->cv, T->t_stop) != CV_SUCCESS) {
@@ -792,6 +805,10 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
                               "the spindle reached %s (%.6g rpm) at "
                               "t = %.6g s before the plungers tripped",
                               rs_trip_limit_name(p), RPM(speed_at(T, t)), t);
+            else if (p->rundown)
+                rs_diag_add(T->d, RS_SEV_NOTE, NULL, 0, "trip",
+                            "the plungers were not back on their seats by t = %.6g s, %.6g rpm", t,
+                            RPM(speed_at(T, t)));
             else
                 rs_diag_add(T->d, RS_SEV_NOTE, NULL, 0, "trip",
                             "no trip up to t = %.6g s, %.6g rpm (last stage: %s)", t,

@@ -77,6 +77,14 @@ typedef int (*trip_fn)(double x, void *ctx, double *fx);
 int trip_brent(trip_fn f, void *ctx, double a, double b, double fa, double fb, double rtol,
                double *root, int *iterations);
 
+/* First root in omega of a balance f(omega) that is negative at rest: scan
+ * [0, wc) in 400 steps (geometrically from 0.01 to 1e7 rad/s when wc = 0) for
+ * the first sign change, then Brent to RS_TRIP_ROOT_RTOL (onset.c).  Fills
+ * o's status, omega, iterations and residual (the rest zero): RS_OK;
+ * RS_ERR_PHYSICS when f(0) >= 0 or no root without wc; RS_CRITICAL when none
+ * below wc; or f's failure. */
+int trip_first_root(trip_fn f, void *ctx, double wc, rs_trip_onset *o);
+
 /* Adaptive Gauss-Kronrod (G7/K15) on [a, b], bisecting the interval with
  * the largest |K15 - G7| until the total is below max(epsabs, epsrel |I|).
  * Returns RS_OK, the integrand's failure or RS_ERR_NUMERIC. */
