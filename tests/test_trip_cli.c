@@ -74,6 +74,104 @@ START_TEST(bad_trip_cases)
 }
 END_TEST
 
+/* A copy of the shipped case with its spindle line replaced. */
+static const char *with_spindle(const char *name, const char *spindle)
+{
+    static char cfg[512];
+    snprintf(cfg, sizeof cfg, "%s/%s", rs_test_tmpdir(), name);
+    FILE *in = fopen(trip_case(), "r"), *out = fopen(cfg, "w");
+    char line[1024];
+    while (fgets(line, sizeof line, in)) fputs(strstr(line, "spindle = {") ? spindle : line, out);
+    fclose(in);
+    fclose(out);
+    return cfg;
+}
+
+/* trip --rundown on the shipped case: the summary's reset keys agree with
+ * each other (the hysteresis is trip - reset; the simulated pair leaves its
+ * stop at the static balance and is back on its seat a little lower), the
+ * CSV carries the run-down rows after the run-up's, slowing down, and the
+ * loop figure is written with its script and data. */
+START_TEST(rundown_shipped_case)
+{
+    const char *dir = rs_test_tmpdir();
+    char sum[512], csv[512], fig[512];
+    snprintf(sum, sizeof sum, "%s/s.csv", dir);
+    snprintf(csv, sizeof csv, "%s/t.csv", dir);
+    snprintf(fig, sizeof fig, "%s/f.png", dir);
+    const char *args[] = {"trip", trip_case(), "--rundown", "--summary", sum, "--csv", csv, "--plot", fig, NULL};
+    char *out = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, &out, NULL), 0);
+    ck_assert_ptr_nonnull(strstr(out, "Reset on run-down"));
+    free(out);
+    double trip = rs_test_summary_value(sum, "dynamic_trip_rpm", NULL, 0);
+    double reset = rs_test_summary_value(sum, "reset_rpm", NULL, 0);
+    double inner = rs_test_summary_value(sum, "inner_reset_rpm", NULL, 0);
+    double stat = rs_test_summary_value(sum, "static_reset_rpm", NULL, 0);
+    double qs = rs_test_summary_value(sum, "quasi_static_reset_rpm", NULL, 0);
+    double hyst = rs_test_summary_value(sum, "hysteresis_rpm", NULL, 0);
+    double leaves = rs_test_summary_value(sum, "rundown_outer_leaves_stop_rpm", NULL, 0);
+    ck_assert_rel(rs_test_summary_value(sum, "deceleration_rad_s2", NULL, 0), 20.0, 1e-15); /* the acceleration */
+    ck_assert_rel(hyst, trip - reset, 1e-12);
+    ck_assert_rel(leaves, stat, 1e-9);
+    ck_assert(reset < qs && reset > 0.99 * qs && inner <= reset);
+    ck_assert(hyst > 100.0 && hyst < 1000.0);
+    for (int i = 0; i < 3; i++) {
+        char f[600];
+        snprintf(f, sizeof f, "%s/f_reset.%s", dir, i == 0 ? "png" : i == 1 ? "gp" : "dat");
+        ck_assert_msg(rs_test_exists(f), "%s missing", f);
+    }
+    FILE *f = fopen(csv, "r");
+    char line[1024];
+    int n_up = 0, n_down = 0, order = 1;
+    double last_speed = INFINITY;
+    ck_assert(fgets(line, sizeof line, f) && strstr(line, ",phase"));
+    while (fgets(line, sizeof line, f)) {
+        double t, w;
+        ck_assert_int_eq(sscanf(line, "%lf,%lf", &t, &w), 2);
+        if (strstr(line, ",run_down")) {
+            n_down++;
+            order = order && w <= last_speed;
+            last_speed = w;
+        } else {
+            order = order && n_down == 0;
+            n_up++;
+        }
+    }
+    fclose(f);
+    ck_assert(n_up > 10 && n_down > 10 && order);
+    ck_assert_rel(last_speed, inner, 1e-12); /* the run-down ends where the inner is back */
+}
+END_TEST
+
+/* --rundown needs the simulation; a spindle that is not slowing down cannot
+ * run down; a deceleration in rpm/s is converted. */
+START_TEST(rundown_refusals)
+{
+    const char *paper[] = {"trip", trip_case(), "--rundown", "--method", "paper", NULL};
+    char *err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(paper, NULL, &err), 2);
+    ck_assert_ptr_nonnull(strstr(err, "--rundown needs the dynamic method"));
+    free(err);
+    const char *hold = with_spindle("hold.cfg", "spindle = { start = \"3400 rpm\"; acceleration = 0; };\n"
+                                                "simulation = { end_time = \"0.5 s\"; };\n");
+    const char *args[] = {"trip", hold, "--rundown", NULL};
+    err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 1);
+    char want[700];
+    snprintf(want, sizeof want, "%s:22: error: spindle.deceleration: is required by --rundown", hold);
+    ck_assert_msg(err && strstr(err, want), "got %s", err);
+    free(err);
+    const char *slow = with_spindle("slow.cfg", "spindle = { start = \"3000 rpm\"; acceleration = \"20 rad/s^2\"; "
+                                                "deceleration = \"60 rpm/s\"; };\n");
+    char sum[600];
+    snprintf(sum, sizeof sum, "%s/s.csv", rs_test_tmpdir());
+    const char *run[] = {"trip", slow, "--rundown", "--summary", sum, NULL};
+    ck_assert_int_eq(rs_test_run_cli(run, NULL, NULL), 0);
+    ck_assert_rel(rs_test_summary_value(sum, "deceleration_rad_s2", NULL, 0), 60.0 * RS_RPM, 1e-12);
+}
+END_TEST
+
 START_TEST(no_trip_is_a_physics_refusal)
 {
     const char *dir = rs_test_tmpdir();
@@ -258,6 +356,9 @@ START_TEST(every_csv_is_strict)
     char v[512], t[512], s[512], w[512], a[512], c[512];
     snprintf(v, sizeof v, "%s/verify.csv", dir);
     snprintf(t, sizeof t, "%s/traj.csv", dir);
+    char t9[512], s9[512];
+    snprintf(t9, sizeof t9, "%s/traj_rundown.csv", dir);
+    snprintf(s9, sizeof s9, "%s/summary_rundown.csv", dir);
     snprintf(s, sizeof s, "%s/summary.csv", dir);
     snprintf(w, sizeof w, "%s/sweep.csv", dir);
     snprintf(a, sizeof a, "%s/adjust.csv", dir);
@@ -267,6 +368,7 @@ START_TEST(every_csv_is_strict)
     const char *runs[][16] = {
         {"verify", inner, "--model", "all", "--csv", v, NULL},
         {"trip", trip_case(), "--csv", t, "--summary", s, NULL},
+        {"trip", trip_case(), "--rundown", "--csv", t9, "--summary", s9, NULL},
         {"sweep", trip_case(), "--set", "inner_plunger.eccentricity=4 mm:4.2 mm:2", "--csv", w, NULL},
         {"adjust", trip_case(), "--csv", a, NULL},
         {"curve", trip_case(), "--spring", "inner", "-o", c, "--speeds", "3", "--lengths", "2", "--positions", "2",
@@ -281,7 +383,7 @@ START_TEST(every_csv_is_strict)
     const struct {
         const char *path;
         int comments, cols;
-    } files[] = {{v, 0, 24}, {t, 0, 8}, {s, 0, 3}, {w, 0, 10}, {a, 0, 3}, {c, 1, 5}};
+    } files[] = {{v, 0, 24}, {t, 0, 8}, {s, 0, 3}, {w, 0, 10}, {a, 0, 3}, {c, 1, 5}, {t9, 0, 9}, {s9, 0, 3}};
     /* README's "CSV files" lists each header row exactly (item 21) */
     FILE *rf = fopen(rs_test_source_path("README.md"), "r");
     ck_assert_ptr_nonnull(rf);
@@ -308,16 +410,19 @@ START_TEST(every_csv_is_strict)
         ck_assert_msg(strstr(section, joined), "README's CSV files section does not list %s", joined);
     }
     ck_assert_ptr_nonnull(strstr(section, "`inner_plunger.eccentricity [mm]`"));
-    /* every summary key is documented */
-    FILE *sf = fopen(s, "r");
-    char row[1024];
-    ck_assert(fgets(row, sizeof row, sf));
-    while (fgets(row, sizeof row, sf)) {
-        char key[256];
-        snprintf(key, sizeof key, "`%.*s`", (int)strcspn(row, ","), row);
-        ck_assert_msg(strstr(section, key), "README does not document the summary key %s", key);
+    /* every summary key is documented, with and without --rundown */
+    const char *sums[2] = {s, s9};
+    for (int k = 0; k < 2; k++) {
+        FILE *sf = fopen(sums[k], "r");
+        char row[1024];
+        ck_assert(fgets(row, sizeof row, sf));
+        while (fgets(row, sizeof row, sf)) {
+            char key[256];
+            snprintf(key, sizeof key, "`%.*s`", (int)strcspn(row, ","), row);
+            ck_assert_msg(strstr(section, key), "README does not document the summary key %s", key);
+        }
+        fclose(sf);
     }
-    fclose(sf);
     FILE *f = fopen(t, "r");
     char line[1024];
     int quoted = 0;
@@ -578,6 +683,8 @@ int main(void)
     tcase_set_timeout(tc, 300);
     tcase_add_test(tc, shipped_trip_case);
     tcase_add_test(tc, bad_trip_cases);
+    tcase_add_test(tc, rundown_shipped_case);
+    tcase_add_test(tc, rundown_refusals);
     tcase_add_test(tc, no_trip_is_a_physics_refusal);
     tcase_add_test(tc, sweep_trends);
     tcase_add_test(tc, sweep_bad_keys);

@@ -69,7 +69,8 @@ static int rundown_deceleration(const rs_trip_case *tc, double *decel, rs_diag *
     *decel = tc->has_deceleration ? tc->deceleration : tc->params.beta;
     if (*decel > 0.0) return RS_OK;
     rs_diag_error(d, NULL, 0, "spindle.deceleration",
-                  "is required by --rundown when spindle.acceleration is 0 (its default): the run-down must slow down");
+                  "is required by --rundown when spindle.acceleration is 0 (the deceleration defaults to the "
+                  "acceleration, and a run-down must slow down)");
     return RS_ERR_INPUT;
 }
 
