@@ -80,7 +80,9 @@ static int rundown(const rs_trip_case *tc, double decel, const rs_trip_static *s
 {
     int first = d->n;
     rs_trip_reset_statics(&tc->params, decel, rst, d);
-    int status = rs_trip_rundown_run(&tc->params, r->omega_trip, decel, rd, traj, d);
+    rs_trip_params down = tc->params;
+    down.env.start_angle = rs_trip_shaft_angle(&tc->params, r->t_trip); /* the shaft turns on */
+    int status = rs_trip_rundown_run(&down, r->omega_trip, decel, rd, traj, d);
     if (status < 0 && status != RS_ERR_PHYSICS) return status;
     rs_trip_reset_view v = {rst, rd};
     rs_trip_print_reset(stdout, st, r, &v);

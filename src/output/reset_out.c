@@ -23,6 +23,8 @@ void rs_trip_print_reset(FILE *f, const rs_trip_static *st, const rs_trip_result
     const rs_trip_rundown *rd = v->rd;
     fprintf(f, "\nReset on run-down (delta = %g rad/s^2 from the trip speed; friction now holds the plungers out)\n",
             s->decel);
+    if (st->gravity_band)
+        fprintf(f, "  (the static balances leave gravity out; the simulation has it)\n");
     fprintf(f, "  %-48s %12s %11s %6s\n", "static balance (held above)", "rpm", "rad/s", "iter");
     onset_line(f, "pair at full stroke, inner at the top", &s->pair_stroke);
     onset_line(f, "pair on its seat, inner at the top", &s->pair_seat);
