@@ -169,6 +169,14 @@ START_TEST(rundown_refusals)
     const char *run[] = {"trip", slow, "--rundown", "--summary", sum, NULL};
     ck_assert_int_eq(rs_test_run_cli(run, NULL, NULL), 0);
     ck_assert_rel(rs_test_summary_value(sum, "deceleration_rad_s2", NULL, 0), 60.0 * RS_RPM, 1e-12);
+    /* a violent stop: the Euler friction holds the bolt out down to standstill, a physics refusal */
+    const char *stuck = with_spindle("stuck.cfg", "spindle = { start = \"3000 rpm\"; acceleration = \"20 rad/s^2\"; "
+                                                  "deceleration = \"1e6 rad/s^2\"; };\n");
+    const char *hard[] = {"trip", stuck, "--rundown", NULL};
+    err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(hard, NULL, &err), 5);
+    ck_assert_ptr_nonnull(strstr(err, "did not reset on the run-down: not back on their seats by standstill"));
+    free(err);
 }
 END_TEST
 

@@ -89,7 +89,7 @@ static int rundown(const rs_trip_case *tc, double decel, const rs_trip_static *s
     if (rd->status != RS_OK) {
         /* exit 5 (a physics refusal): an error line, by the rule */
         rs_diag_error(d, tc->path, 0, "spindle", "the plungers did not reset on the run-down: %s",
-                      rs_strerror(rd->status));
+                      rd->status == RS_NO_TRIP ? "not back on their seats by standstill" : rs_strerror(rd->status));
         return RS_NO_TRIP;
     }
     rs_diag_demote(d, first);

@@ -14,7 +14,10 @@ static void onset_line(FILE *f, const char *what, const rs_trip_onset *o)
     if (o->status == RS_OK)
         fprintf(f, "  %-48s %12.4f %11.5f %6d\n", what, rpm(o->omega), o->omega, o->iterations);
     else
-        fprintf(f, "  %-48s %12s  (%s)\n", what, "-", rs_strerror(o->status));
+        fprintf(f, "  %-48s %12s  (%s)\n", what, "-",
+                o->status == RS_ERR_PHYSICS ? "held even at standstill: friction beats the springs"
+                : o->status == RS_CRITICAL  ? "not released below the springs' speed limit"
+                                            : rs_strerror(o->status));
 }
 
 void rs_trip_print_reset(FILE *f, const rs_trip_static *st, const rs_trip_result *r, const rs_trip_reset_view *v)
@@ -64,7 +67,8 @@ void rs_trip_print_reset(FILE *f, const rs_trip_static *st, const rs_trip_result
         fprintf(f, "\n");
     } else {
         fprintf(f, "  simulated run-down from %.4f rpm: no reset (%s; ran to %.4f rpm)\n", rpm(rd->omega_start),
-                rs_strerror(rd->status), rpm(rd->run.omega_last));
+                rd->status == RS_NO_TRIP ? "not back on the seats by standstill" : rs_strerror(rd->status),
+                rpm(rd->run.omega_last));
     }
 }
 
