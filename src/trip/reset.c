@@ -148,7 +148,6 @@ int rs_trip_rundown_run(const rs_trip_params *p, double omega_start, double dece
     q.omega_0 = omega_start;
     q.beta = -decel;
     q.omega_end = 0.0;
-    q.quasi_static_ramp = -1;
     if (decel > 0.0) q.t_end = 0.0; /* to standstill */
     rs_trip_traj own;
     rs_trip_traj_init(&own);
