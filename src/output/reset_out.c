@@ -61,7 +61,7 @@ void rs_trip_print_reset(FILE *f, const rs_trip_static *st, const rs_trip_result
                 rd->run.n_impacts, rd->run.impact_loss);
         fprintf(f, "  hysteresis trip - reset: %.4f rpm simulated (%.4f - %.4f)", rpm(r->omega_trip - rd->omega_outer_reset),
                 rpm(r->omega_trip), rpm(rd->omega_outer_reset));
-        if (s->chain && st->status == RS_OK)
+        if (s->chain && st->status == RS_OK && !st->gravity_band)
             fprintf(f, ", %.4f rpm quasi-static (%.4f - %.4f)", rpm(st->omega_trip - s->qs_outer), rpm(st->omega_trip),
                     rpm(s->qs_outer));
         fprintf(f, "\n");
@@ -95,7 +95,9 @@ void rs_trip_reset_summary_rows(rs_csv *w, const rs_trip_static *st, const rs_tr
     kv(w, "static_release_rpm", rpm(s->release), sok, "rpm");
     kv(w, "quasi_static_reset_rpm", rpm(s->qs_outer), qok, "rpm");
     kv(w, "quasi_static_inner_reset_rpm", rpm(s->qs_inner), qok, "rpm");
-    kv(w, "quasi_static_hysteresis_rpm", rpm(st->omega_trip - s->qs_outer), qok && st->status == RS_OK, "rpm");
+    /* with gravity the quasi-static trip is only known as a band (docs/trip.md 11.3) */
+    kv(w, "quasi_static_hysteresis_rpm", rpm(st->omega_trip - s->qs_outer),
+       qok && st->status == RS_OK && !st->gravity_band, "rpm");
     kv(w, "rundown_outer_leaves_stop_rpm", rpm(rd->omega_outer_leaves), dok, "rpm");
     kv(w, "rundown_inner_leaves_top_rpm", rpm(rd->omega_inner_leaves), dok, "rpm");
 }
@@ -163,7 +165,7 @@ int rs_trip_plot_reset(const char *path, const rs_trip_case *tc, const rs_trip_s
                      "set arrow from %.8g, graph 0 to %.8g, first %.8g nohead dt 4 lc rgb '#2ca02c'\n"
                      "set label 'static reset %.1f rpm' at %.8g, first %.8g left offset 0.5,0 tc rgb '#2ca02c'",
                      rpm(s->outer), rpm(s->outer), 1.1 * top, rpm(s->outer), rpm(s->outer), 1.1 * top);
-        if (st->status == RS_OK)
+        if (st->status == RS_OK && !st->gravity_band)
             snprintf(ann[n++], sizeof ann[0],
                      "set arrow from %.8g, graph 0 to %.8g, graph 0.65 nohead dt 4 lc rgb '#9467bd'\n"
                      "set label 'quasi-static trip %.1f rpm' at %.8g, graph 0.67 right tc rgb '#9467bd'",
