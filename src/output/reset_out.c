@@ -9,8 +9,7 @@
 
 static double rpm(double w) { return w / RS_RPM; }
 
-static void onset_line(FILE *f, const char *what, const rs_trip_onset *o)
-{
+static void onset_line(FILE *f, const char *what, const rs_trip_onset *o) {
     if (o->status == RS_OK)
         fprintf(f, "  %-48s %12.4f %11.5f %6d\n", what, rpm(o->omega), o->omega, o->iterations);
     else
@@ -20,60 +19,60 @@ static void onset_line(FILE *f, const char *what, const rs_trip_onset *o)
                                             : rs_strerror(o->status));
 }
 
-void rs_trip_print_reset(FILE *f, const rs_trip_static *st, const rs_trip_result *r, const rs_trip_reset_view *v)
-{
+void rs_trip_print_reset(FILE *f, const rs_trip_static *st, const rs_trip_result *r,
+                         const rs_trip_reset_view *v) {
     const rs_trip_reset_static *s = v->st;
     const rs_trip_rundown *rd = v->rd;
-    fprintf(f, "\nReset on run-down (delta = %g rad/s^2 from the trip speed; friction now holds the plungers out)\n",
-            s->decel);
-    if (st->gravity_band)
-        fprintf(f, "  (the static balances leave gravity out; the simulation has it)\n");
+    fprintf(
+        f,
+        "\nReset on run-down (delta = %g rad/s^2 from the trip speed; friction now holds the plungers out)\n",
+        s->decel);
+    if (st->gravity_band) fprintf(f, "  (the static balances leave gravity out; the simulation has it)\n");
     fprintf(f, "  %-48s %12s %11s %6s\n", "static balance (held above)", "rpm", "rad/s", "iter");
     onset_line(f, "pair at full stroke, inner at the top", &s->pair_stroke);
     onset_line(f, "pair on its seat, inner at the top", &s->pair_seat);
     onset_line(f, "inner at the top, outer at its stop", &s->inner_top_out);
+    onset_line(f, "inner on its seat, outer at its stop", &s->inner_seat_out);
     onset_line(f, "inner at the top, outer seated", &s->inner_top);
     onset_line(f, "inner on its seat, outer seated", &s->inner_seat);
+    onset_line(f, "pair at full stroke, inner seated", &s->pair_seated_stroke);
+    onset_line(f, "pair on its seat, inner seated", &s->pair_seated_seat);
     if (s->status == RS_OK) {
         fprintf(f, "  static reset, outer back on its seat (inner at the top)   %12.4f rpm\n", rpm(s->outer));
         fprintf(f, "  static reset, inner back on its seat (outer seated)       %12.4f rpm\n", rpm(s->inner));
         fprintf(f, "  the tripped bolt lets go first: %s, at %.4f rpm\n",
-                s->inner_first ? "the inner plunger leaves the top" : "the pair leaves its stop", rpm(s->release));
-        if (s->chain)
-            fprintf(f, "  quasi-static reset (delta -> 0): outer %.4f rpm, inner %.4f rpm\n", rpm(s->qs_outer),
-                    rpm(s->qs_inner));
-        else
-            fprintf(f, "  quasi-static reset: not known statically (the inner leaves first; the outer alone %s at "
-                       "once, drive %.4g N): see the simulation\n",
-                    s->outer_alone > 0.0 ? "follows" : "stays", s->outer_alone);
+                s->inner_first ? "the inner plunger leaves the top" : "the pair leaves its stop",
+                rpm(s->release));
+        fprintf(f, "  quasi-static reset (delta -> 0): outer %.4f rpm, inner %.4f rpm\n", rpm(s->qs_outer),
+                rpm(s->qs_inner));
     }
     if (rd->status == RS_OK) {
         fprintf(f, "  simulated run-down from %.4f rpm:\n", rpm(rd->omega_start));
-        fprintf(f, "    outer plunger leaves its stop           t = %10.6f s at %10.4f rpm\n", rd->t_outer_leaves,
-                rpm(rd->omega_outer_leaves));
-        fprintf(f, "    inner plunger leaves the cavity top     t = %10.6f s at %10.4f rpm\n", rd->t_inner_leaves,
-                rpm(rd->omega_inner_leaves));
-        fprintf(f, "    outer plunger back on its seat (reset)  t = %10.6f s at %10.4f rpm\n", rd->t_outer_reset,
-                rpm(rd->omega_outer_reset));
-        fprintf(f, "    inner plunger back on its seat          t = %10.6f s at %10.4f rpm\n", rd->t_inner_reset,
-                rpm(rd->omega_inner_reset));
-        fprintf(f, "    %ld steps, %ld mode changes, %ld impacts (%.3g J lost)\n", rd->run.n_steps, rd->run.n_events,
-                rd->run.n_impacts, rd->run.impact_loss);
-        fprintf(f, "  hysteresis trip - reset: %.4f rpm simulated (%.4f - %.4f)", rpm(r->omega_trip - rd->omega_outer_reset),
-                rpm(r->omega_trip), rpm(rd->omega_outer_reset));
-        if (s->chain && st->status == RS_OK && !st->gravity_band)
-            fprintf(f, ", %.4f rpm quasi-static (%.4f - %.4f)", rpm(st->omega_trip - s->qs_outer), rpm(st->omega_trip),
-                    rpm(s->qs_outer));
+        fprintf(f, "    outer plunger leaves its stop           t = %10.6f s at %10.4f rpm\n",
+                rd->t_outer_leaves, rpm(rd->omega_outer_leaves));
+        fprintf(f, "    inner plunger leaves the cavity top     t = %10.6f s at %10.4f rpm\n",
+                rd->t_inner_leaves, rpm(rd->omega_inner_leaves));
+        fprintf(f, "    outer plunger back on its seat (reset)  t = %10.6f s at %10.4f rpm\n",
+                rd->t_outer_reset, rpm(rd->omega_outer_reset));
+        fprintf(f, "    inner plunger back on its seat          t = %10.6f s at %10.4f rpm\n",
+                rd->t_inner_reset, rpm(rd->omega_inner_reset));
+        fprintf(f, "    %ld steps, %ld mode changes, %ld impacts (%.3g J lost)\n", rd->run.n_steps,
+                rd->run.n_events, rd->run.n_impacts, rd->run.impact_loss);
+        fprintf(f, "  hysteresis trip - reset: %.4f rpm simulated (%.4f - %.4f)",
+                rpm(r->omega_trip - rd->omega_outer_reset), rpm(r->omega_trip), rpm(rd->omega_outer_reset));
+        if (s->status == RS_OK && st->status == RS_OK && !st->gravity_band)
+            fprintf(f, ", %.4f rpm quasi-static (%.4f - %.4f)", rpm(st->omega_trip - s->qs_outer),
+                    rpm(st->omega_trip), rpm(s->qs_outer));
         fprintf(f, "\n");
     } else {
-        fprintf(f, "  simulated run-down from %.4f rpm: no reset (%s; ran to %.4f rpm)\n", rpm(rd->omega_start),
+        fprintf(f, "  simulated run-down from %.4f rpm: no reset (%s; ran to %.4f rpm)\n",
+                rpm(rd->omega_start),
                 rd->status == RS_NO_TRIP ? "not back on the seats by standstill" : rs_strerror(rd->status),
                 rpm(rd->run.omega_last));
     }
 }
 
-static void kv(rs_csv *w, const char *key, double v, int ok, const char *unit)
-{
+static void kv(rs_csv *w, const char *key, double v, int ok, const char *unit) {
     rs_csv_text(w, key);
     rs_csv_num(w, v, ok);
     rs_csv_text(w, unit);
@@ -81,11 +80,10 @@ static void kv(rs_csv *w, const char *key, double v, int ok, const char *unit)
 }
 
 void rs_trip_reset_summary_rows(rs_csv *w, const rs_trip_static *st, const rs_trip_result *r,
-                                const rs_trip_reset_view *v)
-{
+                                const rs_trip_reset_view *v) {
     const rs_trip_reset_static *s = v->st;
     const rs_trip_rundown *rd = v->rd;
-    int sok = s->status == RS_OK, dok = rd->status == RS_OK, qok = sok && s->chain;
+    int sok = s->status == RS_OK, dok = rd->status == RS_OK, qok = sok;
     kv(w, "deceleration_rad_s2", s->decel, 1, "rad/s^2");
     kv(w, "reset_rpm", rpm(rd->omega_outer_reset), dok, "rpm");
     kv(w, "inner_reset_rpm", rpm(rd->omega_inner_reset), dok, "rpm");
@@ -103,8 +101,7 @@ void rs_trip_reset_summary_rows(rs_csv *w, const rs_trip_static *st, const rs_tr
 }
 
 /* x = speed [rpm], y1 = q1, y2 = q2 [mm] of a trajectory */
-static int lifts(const rs_trip_traj *tr, double **x, double **y1, double **y2)
-{
+static int lifts(const rs_trip_traj *tr, double **x, double **y1, double **y2) {
     size_t n = tr->n ? tr->n : 1;
     *x = malloc(n * sizeof **x);
     *y1 = malloc(n * sizeof **y1);
@@ -118,9 +115,9 @@ static int lifts(const rs_trip_traj *tr, double **x, double **y1, double **y2)
     return RS_OK;
 }
 
-int rs_trip_plot_reset(const char *path, const rs_trip_case *tc, const rs_trip_static *st, const rs_trip_result *r,
-                       const rs_trip_traj *up, const rs_trip_reset_view *v, const rs_trip_traj *down, rs_diag *d)
-{
+int rs_trip_plot_reset(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                       const rs_trip_result *r, const rs_trip_traj *up, const rs_trip_reset_view *v,
+                       const rs_trip_traj *down, rs_diag *d) {
     double *xu = NULL, *q1u = NULL, *q2u = NULL, *xd = NULL, *q1d = NULL, *q2d = NULL;
     int status = lifts(up, &xu, &q1u, &q2u);
     if (status == RS_OK) status = lifts(down, &xd, &q1d, &q2d);
@@ -130,15 +127,26 @@ int rs_trip_plot_reset(const char *path, const rs_trip_case *tc, const rs_trip_s
     if (status == RS_OK) {
         rs_xy_series series[4] = {
             {"run-up: outer plunger lift q₁", (int)up->n, xu, q1u, "lines lw 2.5 lc rgb '#1f77b4'", 0},
-            {"run-up: inner travel q₂ (in the outer plunger)", (int)up->n, xu, q2u, "lines lw 2.5 lc rgb '#d62728'", 0},
+            {"run-up: inner travel q₂ (in the outer plunger)", (int)up->n, xu, q2u,
+             "lines lw 2.5 lc rgb '#d62728'", 0},
             {"run-down: q₁", (int)down->n, xd, q1d, "lines lw 2.5 dt 2 lc rgb '#1f77b4'", 0},
             {"run-down: q₂", (int)down->n, xd, q2d, "lines lw 2.5 dt 2 lc rgb '#d62728'", 0},
         };
         char title[256];
-        snprintf(title, sizeof title, "Trip and reset: the hysteresis loop (β = %g rad/s² up, δ = %g rad/s² down)",
-                 p->beta, s->decel);
-        rs_xy_chart chart = {title, "spindle speed [rpm]", "lift [mm]", NULL, "at graph 0.02, graph 0.98 left top", 4,
-                             series, 0, NULL, 0, 0};
+        snprintf(title, sizeof title,
+                 "Trip and reset: the hysteresis loop (β = %g rad/s² up, δ = %g rad/s² down)", p->beta,
+                 s->decel);
+        rs_xy_chart chart = {title,
+                             "spindle speed [rpm]",
+                             "lift [mm]",
+                             NULL,
+                             "at graph 0.02, graph 0.98 left top",
+                             4,
+                             series,
+                             0,
+                             NULL,
+                             0,
+                             0};
         /* from a little below the lowest reset to a little above the trip */
         double lo = rpm(fmin(rd->omega_inner_reset, rd->omega_outer_reset)), hi = rpm(r->omega_trip);
         if (s->status == RS_OK) lo = fmin(lo, rpm(s->outer));
@@ -161,10 +169,11 @@ int rs_trip_plot_reset(const char *path, const rs_trip_case *tc, const rs_trip_s
                  "set arrow from %.8g, graph 0 to %.8g, graph 1 nohead dt 3 lc rgb '#888888'",
                  reset, reset, 1.25 * top, reset, reset);
         if (s->status == RS_OK)
-            snprintf(ann[n++], sizeof ann[0],
-                     "set arrow from %.8g, graph 0 to %.8g, first %.8g nohead dt 4 lc rgb '#2ca02c'\n"
-                     "set label 'static reset %.1f rpm' at %.8g, first %.8g left offset 0.5,0 tc rgb '#2ca02c'",
-                     rpm(s->outer), rpm(s->outer), 1.1 * top, rpm(s->outer), rpm(s->outer), 1.1 * top);
+            snprintf(
+                ann[n++], sizeof ann[0],
+                "set arrow from %.8g, graph 0 to %.8g, first %.8g nohead dt 4 lc rgb '#2ca02c'\n"
+                "set label 'static reset %.1f rpm' at %.8g, first %.8g left offset 0.5,0 tc rgb '#2ca02c'",
+                rpm(s->outer), rpm(s->outer), 1.1 * top, rpm(s->outer), rpm(s->outer), 1.1 * top);
         if (st->status == RS_OK && !st->gravity_band)
             snprintf(ann[n++], sizeof ann[0],
                      "set arrow from %.8g, graph 0 to %.8g, graph 0.65 nohead dt 4 lc rgb '#9467bd'\n"
@@ -173,7 +182,8 @@ int rs_trip_plot_reset(const char *path, const rs_trip_case *tc, const rs_trip_s
         snprintf(ann[n++], sizeof ann[0],
                  "set label 'hysteresis %.1f rpm' at graph 0.5, graph 0.05 center tc rgb '#000000'",
                  hi - reset);
-        for (int i = 0; i < n; i++) ann_ptr[i] = ann[i];
+        for (int i = 0; i < n; i++)
+            ann_ptr[i] = ann[i];
         chart.n_annotations = n;
         chart.annotations = ann_ptr;
         status = rs_plot_xy(path, &chart, d);

@@ -345,6 +345,9 @@ typedef struct rs_trip_reset_static {
     rs_trip_onset inner_top;     /* inner (outer seated) held at the top: inner_top reversed */
     rs_trip_onset inner_seat;    /* the same at q2 = 0: the inner onset reversed */
     rs_trip_onset inner_top_out; /* inner held at the top with the outer still at its stop */
+    rs_trip_onset inner_seat_out;     /* inner held on its seat with the outer at its stop */
+    rs_trip_onset pair_seated_stroke; /* pair, inner seated, held at its stop q1 = H */
+    rs_trip_onset pair_seated_seat;   /* pair, inner seated, held on its seat: pair_seated reversed */
     double outer;   /* outer back on its seat with the inner at the top: min(pair_stroke,
                        pair_seat), the speed below which the pair is driven in over the
                        whole stroke [rad/s] */
@@ -353,15 +356,9 @@ typedef struct rs_trip_reset_static {
                                above pair_stroke); 0: the pair leaves its stop first */
     double release;         /* where the tripped bolt starts to come back:
                                max(pair_stroke, inner_top_out) [rad/s] */
-    double outer_alone;     /* net inward drive on the outer plunger alone at its stop just
-                               after the inner leaves the top, at release (inner_first; > 0:
-                               it follows at once) [N] */
-    int chain;              /* 1: the quasi-static (delta -> 0) resets below are known: the pair
-                               leaves its stop first (inner_first = 0), then the end points decide
-                               for the built-in laws (affine net forces at fixed speed) */
-    double qs_outer, qs_inner; /* quasi-static reset speeds of the outer and the inner: outer,
-                               and min(outer, inner) [rad/s]; 0 unless chain */
-    int status;             /* RS_OK when all five balances were solved */
+    double qs_outer, qs_inner; /* quasi-static (delta -> 0) reset speeds of the outer and the
+                               inner, the chain of docs/trip.md 13 [rad/s] */
+    int status;             /* RS_OK when all eight balances were solved */
 } rs_trip_reset_static;
 
 /* The static resets of p (which must pass rs_trip_check) at deceleration
