@@ -57,3 +57,5 @@ echo "--- README: rotspring verify cases/inner.cfg --model helix"
 $R verify cases/inner.cfg --model helix | sed -n '1,200p' | grep -E 'Helix|k_FE|rate|mass' || true
 echo "--- README: rotspring trip cases/trip_fe.cfg"
 $R trip cases/trip_fe.cfg | tail -25
+echo "--- docs/trip.md 13 (trip_fe.cfg column): rotspring trip cases/trip_fe.cfg --rundown"
+$R trip cases/trip_fe.cfg --rundown | sed -n '/Reset on run-down/,$p'
