@@ -57,7 +57,9 @@ typedef struct bench_row {
     int n_dof, n_free;
     size_t nnz_a, nnz_l;
     double t_assemble, t_analyze, t_factor, t_solve; /* [s] */
-    double t_bare_factor, t_bare_solve;              /* CHOLMOD alone on the same matrix [s] */
+    double t_refactor;                               /* a second rs_solver_factorize [s] */
+    long factor_faults;                              /* minor page faults of the first factorisation */
+    rs_bare_times bare;                              /* CHOLMOD alone on the same matrix */
     double cholmod_mb, rss_mb;                       /* [MB] */
 } bench_row;
 
@@ -85,8 +87,14 @@ static int bench_size(int per_coil, double n_active, bench_row *row, rs_diag *d)
     double t2 = t1, t3 = t1, t4 = t1;
     if (status == RS_OK) status = rs_solver_analyze(sol);
     t2 = now();
+    long faults = rs_solve_minor_faults();
     if (status == RS_OK) status = rs_solver_factorize(sol, 0.0);
     t3 = now();
+    row->factor_faults = rs_solve_minor_faults() - faults;
+    /* once more on the same memory: what every Newton iteration and speed of a sweep does */
+    if (status == RS_OK) status = rs_solver_factorize(sol, 0.0);
+    row->t_refactor = now() - t3;
+    double t_factor = t3 - t2;
     if (status == RS_OK) {
         /* 10 load cases: the centrifugal load shapes G x0 at 10 offsets, each
          * with the precompression prescribed */
@@ -105,12 +113,12 @@ static int bench_size(int per_coil, double n_active, bench_row *row, rs_diag *d)
     }
     t4 = now();
     if (status == RS_OK)
-        status = rs_solve_bare_cholmod(m->K, m->fixed, m->n_fixed, BENCH_RHS, &row->t_bare_factor, &row->t_bare_solve, d);
+        status = rs_solve_bare_cholmod(m->K, m->fixed, m->n_fixed, BENCH_RHS, &row->bare, d);
     if (status == RS_OK) {
         rs_solver_stats(sol, &row->n_dof, &row->n_free, &row->nnz_a, &row->nnz_l);
         row->t_assemble = t1 - t0;
         row->t_analyze = t2 - t1;
-        row->t_factor = t3 - t2;
+        row->t_factor = t_factor;
         row->t_solve = t4 - t3;
         row->cholmod_mb = (double)rs_solver_peak_memory(sol) / 1048576.0;
         row->rss_mb = max_rss_mb();
@@ -287,10 +295,12 @@ int rs_cmd_bench(int argc, char **argv, rs_diag *d)
     }
     int modes_status = rs_cli_bench_modes(quick, d); /* the modes section (bench_modes.c) */
     if (modes_status != RS_OK) return modes_status;
-    printf("\n%9s %9s %11s %11s %9s %9s %9s %9s %10s %10s %9s %9s %9s %7s\n", "dofs", "free", "nnz(A)", "nnz(L)",
-           "assemble", "analyze", "factor", "solve10", "CHOLMOD", "max RSS", "us/dof", "bare f", "bare s10", "ratio");
-    printf("%9s %9s %11s %11s %9s %9s %9s %9s %10s %10s %9s %9s %9s %7s\n", "", "", "", "", "[s]", "[s]", "[s]", "[s]",
-           "[MB]", "[MB]", "(total)", "[s]", "[s]", "f+s");
+    printf("\n%9s %9s %11s %11s %9s %9s %9s %9s %9s %10s %10s %9s | %9s %9s %9s | %8s %8s | %7s %7s\n", "dofs",
+           "free", "nnz(A)", "nnz(L)", "assemble", "analyze", "factor", "refactor", "solve10", "CHOLMOD", "max RSS",
+           "us/dof", "bare f", "bare ref", "bare s10", "faults", "faults", "ratio", "ratio");
+    printf("%9s %9s %11s %11s %9s %9s %9s %9s %9s %10s %10s %9s | %9s %9s %9s | %8s %8s | %7s %7s\n", "", "", "", "",
+           "[s]", "[s]", "[s]", "[s]", "[s]", "[MB]", "[MB]", "(total)", "[s]", "[s]", "[s]", "factor", "bare f",
+           "f+s", "ref+s");
     fflush(stdout);
     for (size_t k = 0; k < sizeof n_active / sizeof *n_active; k++) {
         int dofs = 6 * (24 * ((int)n_active[k] + 2) + 1);
@@ -300,10 +310,13 @@ int rs_cmd_bench(int argc, char **argv, rs_diag *d)
         int st = bench_size(24, n_active[k], &row, d);
         if (st != RS_OK) return st;
         double total = row.t_assemble + row.t_analyze + row.t_factor + row.t_solve;
-        printf("%9d %9d %11zu %11zu %9.4f %9.4f %9.4f %9.4f %10.1f %10.1f %9.3f %9.4f %9.4f %7.2f\n", row.n_dof,
-               row.n_free, row.nnz_a, row.nnz_l, row.t_assemble, row.t_analyze, row.t_factor, row.t_solve,
-               row.cholmod_mb, row.rss_mb, 1e6 * total / row.n_dof, row.t_bare_factor, row.t_bare_solve,
-               (row.t_factor + row.t_solve) / (row.t_bare_factor + row.t_bare_solve));
+        printf("%9d %9d %11zu %11zu %9.4f %9.4f %9.4f %9.4f %9.4f %10.1f %10.1f %9.3f | %9.4f %9.4f %9.4f | %8ld %8ld | "
+               "%7.2f %7.2f\n",
+               row.n_dof, row.n_free, row.nnz_a, row.nnz_l, row.t_assemble, row.t_analyze, row.t_factor,
+               row.t_refactor, row.t_solve, row.cholmod_mb, row.rss_mb, 1e6 * total / row.n_dof, row.bare.factor,
+               row.bare.refactor, row.bare.solve, row.factor_faults, row.bare.factor_faults,
+               (row.t_factor + row.t_solve) / (row.bare.factor + row.bare.solve),
+               (row.t_refactor + row.t_solve) / (row.bare.refactor + row.bare.solve));
         fflush(stdout);
     }
     return RS_OK;

@@ -1,6 +1,7 @@
 /* bare.c: CHOLMOD alone on the free block of K, for `rotspring bench` to compare rs_solver against */
 /* SPDX-License-Identifier: MIT */
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include <cholmod.h>
@@ -14,8 +15,14 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-int rs_solve_bare_cholmod(const rs_triplet *K, const int *fixed, int n_fixed, int nrhs, double *t_factor,
-                          double *t_solve, rs_diag *d)
+long rs_solve_minor_faults(void)
+{
+    struct rusage ru;
+    return getrusage(RUSAGE_SELF, &ru) == 0 ? ru.ru_minflt : 0;
+}
+
+int rs_solve_bare_cholmod(const rs_triplet *K, const int *fixed, int n_fixed, int nrhs, rs_bare_times *times,
+                          rs_diag *d)
 {
     int n = K->n, status = RS_OK;
     int *free_of = malloc((size_t)n * sizeof *free_of);
@@ -55,9 +62,11 @@ int rs_solve_bare_cholmod(const rs_triplet *K, const int *fixed, int n_fixed, in
         status = RS_ERR_NOMEM;
     }
     if (status == RS_OK) {
+        long f0 = rs_solve_minor_faults();
         double t0 = now();
         int ok = cholmod_factorize(a, l, &c) && c.status == CHOLMOD_OK;
         double tf = now();
+        times->factor_faults = rs_solve_minor_faults() - f0;
         /* one solve untimed: the timed one then runs on memory already
          * touched, as rotspring bench times rs_solver_solve */
         x = ok ? cholmod_solve(CHOLMOD_A, l, b, &c) : NULL;
@@ -65,8 +74,11 @@ int rs_solve_bare_cholmod(const rs_triplet *K, const int *fixed, int n_fixed, in
         double t1 = now();
         x = ok ? cholmod_solve(CHOLMOD_A, l, b, &c) : NULL;
         double t2 = now();
-        *t_factor = tf - t0;
-        *t_solve = t2 - t1;
+        ok = ok && cholmod_factorize(a, l, &c) && c.status == CHOLMOD_OK; /* again, on touched memory */
+        times->refactor = now() - t2;
+        times->factor = tf - t0;
+        times->solve = t2 - t1;
+        if (!ok) cholmod_free_dense(&x, &c);
         if (!x) {
             rs_diag_error(d, NULL, 0, "bench", "bare CHOLMOD: factorisation or solve failed (status %d)", c.status);
             status = RS_ERR_NUMERIC;

@@ -151,8 +151,18 @@ void rs_rom_free(rs_rom *r); /* accepts NULL */
  * around it: the block assembled straight from the triplets, analysed (not
  * timed, as rs_solver_analyze is timed apart), factorised with
  * cholmod_factorize (LL') and solved with cholmod_solve for nrhs columns of
- * ones (timed: the second solve, on memory already touched).  *t_factor, *t_solve [s] from CLOCK_MONOTONIC.  RS_OK or a failure. */
-int rs_solve_bare_cholmod(const rs_triplet *K, const int *fixed, int n_fixed, int nrhs, double *t_factor,
-                          double *t_solve, rs_diag *d);
+ * ones (timed: the second solve, on memory already touched); then
+ * factorised once more (refactor: the factor's memory and CHOLMOD's
+ * workspace already touched).  Times [s] from CLOCK_MONOTONIC; faults: the
+ * minor page faults of the first factorisation (getrusage).  RS_OK or a
+ * failure. */
+typedef struct rs_bare_times {
+    double factor, refactor, solve;
+    long factor_faults;
+} rs_bare_times;
+int rs_solve_bare_cholmod(const rs_triplet *K, const int *fixed, int n_fixed, int nrhs, rs_bare_times *t,
+                          rs_diag *d);
+/* Minor page faults of the process so far (getrusage; 0 where unknown). */
+long rs_solve_minor_faults(void);
 
 #endif /* RS_SOLVE_H */
