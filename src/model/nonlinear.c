@@ -94,9 +94,23 @@ static void ts_inverse(const double th[3], double t[9], double *c2_out, double *
 }
 
 /* ---- the corotational element ------------------------------------------- */
-int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
-                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
-                  double k[144])
+/* (N6) the local stiffness: the linear element (H8) on (u_bar, theta_bar_1,
+ * theta_bar_2) at the reference length l0; with no local transverse
+ * displacement only its axial and rotational rows remain.  It depends on the
+ * reference only, so the assembly computes it once per element. */
+static void corot_local_stiffness(const rs_section *sec, double l0, double kl[49])
+{
+    double kfull[144];
+    rs_beam_stiffness_local(sec, l0, kfull);
+    static const int map[7] = {0, 3, 4, 5, 9, 10, 11};
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 7; j++) kl[7 * i + j] = kfull[12 * map[i] + map[j]];
+}
+
+/* The element of rs_corot_beam on its local stiffness klv (corot_local_stiffness). */
+static int corot_beam(const double klv[49], const double X1[3], const double X2[3], const double t0[9],
+                      const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                      double k[144])
 {
     double D[3], du[3], dx[3];
     for (int i = 0; i < 3; i++) {
@@ -170,14 +184,8 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
         rot_log_dev(dev, th[node]);
         if (!(dot3(th[node], th[node]) < 2.0)) return RS_ERR_NUMERIC; /* local rotation beyond 1.4 rad */
     }
-    /* (N6) local stiffness: the linear element (H8) on (u_bar, theta_bar_1,
-     * theta_bar_2); with no local transverse displacement only its axial
-     * and rotational rows remain */
-    double kfull[144], kl[7][7];
-    rs_beam_stiffness_local(sec, l0, kfull);
-    static const int map[7] = {0, 3, 4, 5, 9, 10, 11};
-    for (int i = 0; i < 7; i++)
-        for (int j = 0; j < 7; j++) kl[i][j] = kfull[12 * map[i] + map[j]];
+    /* (N6) local forces f_l = K_l p_l */
+    const double (*kl)[7] = (const double (*)[7])klv;
     double pl[7] = {ubar, th[0][0], th[0][1], th[0][2], th[1][0], th[1][1], th[1][2]}, fl[7];
     for (int i = 0; i < 7; i++) {
         fl[i] = 0.0;
@@ -349,6 +357,17 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
     return RS_OK;
 }
 
+int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
+                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                  double k[144])
+{
+    double D[3] = {X2[0] - X1[0], X2[1] - X1[1], X2[2] - X1[2]}, kl[49];
+    double l0 = sqrt(dot3(D, D));
+    if (!(l0 > 0.0)) return RS_ERR_NUMERIC;
+    corot_local_stiffness(sec, l0, kl);
+    return corot_beam(kl, X1, X2, t0, u1, u2, E1, E2, f, k);
+}
+
 /* ---- the assembled nonlinear problem ------------------------------------- */
 void rs_nl_options_default(rs_nl_options *o)
 {
@@ -371,6 +390,7 @@ typedef struct nl_work {
     int n_elem;
     int *elem;        /* n_elem x 2 node indices */
     double *t0;       /* n_elem x 9 reference frames (rows e1 e2 e3) */
+    double *kl;       /* n_elem x 49 local stiffnesses (N6) */
     double *ut;       /* n_node x 3 translations [m] */
     double *rot;      /* n_node x 9 nodal rotation from the reference, minus I */
     double *fixcur;   /* n_fixed: value now imposed on each constrained dof [m, rad] */
@@ -395,6 +415,7 @@ static void nl_free(nl_work *w)
     free(w->elem);
     free(w->pair);
     free(w->t0);
+    free(w->kl);
     free(w->ut);
     free(w->rot);
     free(w->fixcur);
@@ -446,8 +467,8 @@ static int nl_assemble(nl_work *w, int tangent)
     for (int e = 0; e < w->n_elem; e++) {
         int a = w->elem[2 * e], b = w->elem[2 * e + 1];
         double fe[12], ke[144];
-        int st = rs_corot_beam(&w->sec, m->node_xyz + 3 * a, m->node_xyz + 3 * b, w->t0 + 9 * e, w->ut + 3 * a,
-                               w->ut + 3 * b, w->rot + 9 * a, w->rot + 9 * b, fe, tangent ? ke : NULL);
+        int st = corot_beam(w->kl + 49 * e, m->node_xyz + 3 * a, m->node_xyz + 3 * b, w->t0 + 9 * e, w->ut + 3 * a,
+                            w->ut + 3 * b, w->rot + 9 * a, w->rot + 9 * b, fe, tangent ? ke : NULL);
         if (st != RS_OK) return st;
         int dof[12];
         for (int c = 0; c < 6; c++) dof[c] = 6 * a + c, dof[6 + c] = 6 * b + c;
@@ -596,6 +617,7 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
     }
     size_t n = (size_t)m->n_dof, nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
     w->t0 = malloc((size_t)w->n_elem * 9 * sizeof *w->t0);
+    w->kl = malloc((size_t)w->n_elem * 49 * sizeof *w->kl);
     w->ut = malloc(3 * nn * sizeof *w->ut);
     w->rot = malloc(9 * nn * sizeof *w->rot);
     w->s_ut = malloc(3 * nn * sizeof *w->s_ut);
@@ -611,7 +633,7 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
     w->xp = malloc(n * sizeof *w->xp);
     w->rhs = malloc(n * sizeof *w->rhs);
     w->kt = rs_triplet_alloc(m->n_dof, (size_t)w->n_elem * 78 + 16);
-    if (!w->t0 || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->s_fix || !w->dfix || !w->rprev ||
+    if (!w->t0 || !w->kl || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->s_fix || !w->dfix || !w->rprev ||
         !w->fint || !w->fext || !w->res || !w->du || !w->xp || !w->rhs || !w->kt) {
         rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear solver (%d dofs)", m->n_dof);
         nl_free(w);
@@ -622,6 +644,9 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
         double ref[3];
         rs_model_beam_reference(m, a, b, ref);
         rs_beam_frame(m->node_xyz + 3 * a, m->node_xyz + 3 * b, ref, w->t0 + 9 * e);
+        const double *xa = m->node_xyz + 3 * a, *xb = m->node_xyz + 3 * b;
+        double dx[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+        corot_local_stiffness(&w->sec, sqrt(dot3(dx, dx)), w->kl + 49 * e);
     }
     double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (size_t i = 0; i < nn; i++)
