@@ -403,6 +403,8 @@ typedef struct nl_work {
     rs_triplet *kt;   /* tangent, full element blocks */
     rs_solver *solver;
     int iterations;   /* total Newton iterations */
+    double rho;       /* fast sweep: residual ratio of the last corrector iteration of the offset's last point */
+    int last_it;      /* fast sweep: the iteration at which that point converged (0: none yet) */
     /* last residual evaluation */
     double res_force, res_moment, fref;
     /* saved state for step cuts */
@@ -893,10 +895,26 @@ static int nl_step_fast(nl_work *w, double omega0, double omega1, double z_a)
     int st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
     if (st != RS_OK) return st;
     nl_update(w);
-    double prev = HUGE_VAL, first = -1.0;
+    double prev = HUGE_VAL, prev2 = HUGE_VAL, dr_prev = HUGE_VAL, first = -1.0;
     int fresh = 0; /* the factorisation belongs to the current iterate's tangent */
     for (int it = 0;; it++) {
-        st = nl_assemble(w, 0);
+        /* the tangent comes with the residual where this iterate is
+         * expected to converge (the stability check needs it there; its
+         * internal forces are the residual's): residual and reaction change
+         * extrapolated to half their tolerances by the larger of the
+         * last iteration's ratio and the last point's last ratio (the
+         * modified iteration's contraction); at the first corrector
+         * iteration, when the last point converged there with a ratio that
+         * does the same.  A wrong guess is not lost: that tangent then makes
+         * a full Newton step */
+        int with_tangent = 0;
+        if (it == 1)
+            with_tangent = w->last_it == 1 && prev * w->rho <= 0.5 * w->opt.rtol;
+        else if (it >= 2) {
+            double ratio = fmax(prev / prev2, w->rho);
+            with_tangent = ratio < 1.0 && prev * ratio <= 0.5 * w->opt.rtol && dr_prev * ratio <= 0.5 * w->opt.reaction_rtol;
+        }
+        st = nl_assemble(w, with_tangent);
         if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
         nl_residual(w, omega1, z_a, 1.0, NULL);
         double rf = w->res_force / w->fref, rm = w->res_moment / (w->fref * w->lref), dr = 0.0;
@@ -910,20 +928,31 @@ static int nl_step_fast(nl_work *w, double omega0, double omega1, double z_a)
         if (!isfinite(rf) || !isfinite(rm)) return RS_ERR_NUMERIC;
         double worst = fmax(rf, rm);
         int small = worst <= w->opt.rtol || (fresh && it >= 2 && worst <= 1e3 * w->opt.rtol && worst > 0.3 * prev);
+        double rho_here = it >= 1 ? worst / prev : w->rho;
         if (small && it > 0 && dr <= w->opt.reaction_rtol) {
-            st = nl_factor_here(w, omega1);
+            w->last_it = it;
+            w->rho = rho_here;
+            st = with_tangent ? rs_solver_set_stiffness(w->solver, w->kt) : RS_OK;
+            st = st != RS_OK ? st : with_tangent ? rs_solver_factorize(w->solver, omega1) : nl_factor_here(w, omega1);
             return st == RS_CRITICAL ? NL_UNSTABLE : st;
         }
         if (it <= 1) first = fmax(first, worst);
         if (it >= w->opt.max_iter || (it >= 3 && worst > 1e3 * first)) return RS_ERR_NUMERIC;
         fresh = 0;
-        if (it > 0 && !(worst <= 0.3 * prev)) { /* slow: a new tangent (full Newton) */
+        if (with_tangent) { /* the tangent is here: a full Newton step */
+            st = rs_solver_set_stiffness(w->solver, w->kt);
+            if (st == RS_OK) st = rs_solver_factorize(w->solver, omega1);
+            if (st != RS_OK) return st;
+            fresh = 1;
+        } else if (it > 0 && !(worst <= 0.3 * prev)) { /* slow: a new tangent (full Newton) */
             st = nl_factor_here(w, omega1);
             if (st != RS_OK) return st;
             nl_residual(w, omega1, z_a, 1.0, NULL); /* nl_assemble(w, 1) recomputed fint: same values */
             fresh = 1;
         }
+        prev2 = prev;
         prev = worst;
+        dr_prev = dr;
         for (size_t k = 0; k < n; k++) w->rhs[k] = -w->res[k];
         st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
         if (st != RS_OK) return st;
@@ -940,6 +969,8 @@ static int nl_sweep_offset(nl_work *w, int pre, int n_speed, const int *order, c
 {
     int dead = pre, have = 0;
     double w_prev = 0.0;
+    w->rho = 1.0; /* no guess for the first point: the same work whichever worker does the offset */
+    w->last_it = 0;
     if (pre == RS_OK && w->opt.predictor) {
         int fs = nl_factor_here(w, 0.0); /* the tangent at rest, for the first predictor */
         if (fs == RS_ERR_NOMEM) return fs;
@@ -1000,17 +1031,17 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
     if (n_threads < 1) n_threads = 1;
     nl_work **ws = calloc((size_t)n_threads, sizeof *ws);
     rs_diag **od = calloc((size_t)n_offset + 1, sizeof *od); /* per offset: messages in offset order */
+    rs_diag **td = calloc((size_t)n_threads, sizeof *td);     /* per worker: messages of its making */
     int *order = malloc(((size_t)n_speed + 1) * sizeof *order);
     size_t nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
     double *pre_ut = malloc(nn * 3 * sizeof *pre_ut), *pre_rot = malloc(nn * 9 * sizeof *pre_rot);
     double *pre_fix = malloc(nf * sizeof *pre_fix), *r = malloc(nf * (size_t)n_threads * sizeof *r);
-    int st = ws && od && order && pre_ut && pre_rot && pre_fix && r ? RS_OK : RS_ERR_NOMEM;
+    int st = ws && od && td && order && pre_ut && pre_rot && pre_fix && r ? RS_OK : RS_ERR_NOMEM;
     for (int j = 0; st == RS_OK && j < n_offset; j++)
         if (!(od[j] = rs_diag_alloc())) st = RS_ERR_NOMEM;
-    if (st != RS_OK) rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
-    /* one worker (state, tangent, solver) per thread */
     for (int t = 0; st == RS_OK && t < n_threads; t++)
-        if (!(ws[t] = nl_alloc(m, s, &o, d))) st = RS_ERR_INPUT;
+        if (!(td[t] = rs_diag_alloc())) st = RS_ERR_NOMEM;
+    if (st != RS_OK) rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
     /* speeds in increasing order (insertion sort of the indices: sweeps are
      * short), each continued from the previous one */
     for (int i = 0; st == RS_OK && i < n_speed; i++) {
@@ -1018,8 +1049,21 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
         for (; q > 0 && omega[order[q - 1]] > omega[i]; q--) order[q] = order[q - 1];
         order[q] = i;
     }
-    /* stage 1, once: the precompression (no load depends on z_a at rest) */
-    int pre = st == RS_OK ? nl_march(ws[0], 1, 0.0, 1.0, 0.0, NULL, 1) : st;
+    /* one worker (state, tangent, solver) per thread, each made by its own
+     * thread; the first then does stage 1, once: the precompression (no load
+     * depends on z_a at rest), while the others are still being made */
+    int pre = st;
+    if (st == RS_OK) {
+#pragma omp parallel for num_threads(n_threads) schedule(static, 1)
+        for (int t = 0; t < n_threads; t++) {
+            ws[t] = nl_alloc(m, s, &o, td[t]);
+            if (t == 0 && ws[0]) pre = nl_march(ws[0], 1, 0.0, 1.0, 0.0, NULL, 1);
+        }
+        for (int t = 0; t < n_threads; t++) {
+            rs_diag_append(d, td[t]);
+            if (!ws[t]) st = pre = RS_ERR_INPUT;
+        }
+    }
     if (pre == RS_ERR_NOMEM) st = pre;
     if (st == RS_OK && pre == RS_OK) {
         memcpy(pre_ut, ws[0]->ut, nn * 3 * sizeof *pre_ut);
@@ -1060,8 +1104,10 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
         rs_diag_free(od[j]);
     }
     for (int t = 0; ws && t < n_threads; t++) nl_free(ws[t]);
+    for (int t = 0; td && t < n_threads; t++) rs_diag_free(td[t]);
     free(ws);
     free(od);
+    free(td);
     free(order);
     free(r);
     free(pre_ut);
