@@ -226,34 +226,31 @@ static int corot_beam(const double klv[49], const double X1[3], const double X2[
     }
     if (!k) return RS_OK;
 
-    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ---- */
-    /* B (7 x 12, global) = [r; P E^T] */
-    double bg[7][12];
-    for (int j = 0; j < 12; j++) bg[0][j] = rv[j];
-    for (int i = 0; i < 6; i++)
-        for (int b = 0; b < 4; b++)
-            for (int c = 0; c < 3; c++) /* (P_b Rr^T)_c = sum_k P[i][3b+k] Rr[c][k] */
-                bg[1 + i][3 * b + c] =
-                    p[i][3 * b] * rr[3 * c] + p[i][3 * b + 1] * rr[3 * c + 1] + p[i][3 * b + 2] * rr[3 * c + 2];
-    /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)) */
-    double ba[7][7], ka[7][7], w[7][7];
-    memset(ba, 0, sizeof ba);
-    ba[0][0] = 1.0;
-    for (int node = 0; node < 2; node++)
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++) ba[1 + 3 * node + i][1 + 3 * node + j] = tinv[node][3 * i + j];
-    for (int i = 0; i < 7; i++)
-        for (int j = 0; j < 7; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += kl[i][q2i] * ba[q2i][j];
-            w[i][j] = s;
-        }
-    for (int i = 0; i < 7; i++)
-        for (int j = 0; j < 7; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += ba[q2i][i] * w[q2i][j];
-            ka[i][j] = s;
-        }
+    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ----
+     * Every term is E X E^T with E = diag(Rr, Rr, Rr, Rr), so the tangent
+     * is formed in the corotated frame (kloc) and rotated once at the end:
+     * B = [r; P E^T] = B_l E^T with B_l = [-e_x 0 e_x 0; P], D3 = (I - r1
+     * r1^T)/l = Rr diag(0, 1, 1) Rr^T / l, and r = E r_l. */
+    /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)),
+     * block by block: w = K_l B_a, then ka = B_a^T w */
+    double ka[7][7], w[7][7];
+    for (int i = 0; i < 7; i++) {
+        w[i][0] = kl[i][0];
+        for (int node = 0; node < 2; node++)
+            for (int j = 0; j < 3; j++) {
+                const double *tn = tinv[node], *kr = kl[i] + 1 + 3 * node;
+                w[i][1 + 3 * node + j] = kr[0] * tn[j] + kr[1] * tn[3 + j] + kr[2] * tn[6 + j];
+            }
+    }
+    for (int j = 0; j < 7; j++) {
+        ka[0][j] = w[0][j];
+        for (int node = 0; node < 2; node++)
+            for (int i = 0; i < 3; i++) {
+                const double *tn = tinv[node];
+                int r = 1 + 3 * node;
+                ka[r + i][j] = tn[i] * w[r][j] + tn[3 + i] * w[r + 1][j] + tn[6 + i] * w[r + 2][j];
+            }
+    }
     for (int node = 0; node < 2; node++) {
         /* K_h = [c2 (th m^T - 2 m th^T + (th.m) I) + nu S(th)^2 m th^T - S(m)/2] Ts^-1 */
         const double *t = th[node], *mm = fl + 1 + 3 * node;
@@ -271,29 +268,33 @@ static int corot_beam(const double klv[49], const double X1[3], const double X2[
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++) ka[1 + 3 * node + i][1 + 3 * node + j] += kh[3 * i + j];
     }
-    /* K = B^T K_a B */
-    double kb[7][12];
-    for (int i = 0; i < 7; i++)
+    /* kloc = B_l^T K_a B_l, over the nonzeros of B_l only (about 26 of 84) */
+    double bl[7][12], kb[7][12], kloc[12][12];
+    memset(bl, 0, sizeof bl);
+    bl[0][0] = -1.0, bl[0][6] = 1.0;
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 12; j++) bl[1 + i][j] = p[i][j];
+    memset(kb, 0, sizeof kb);
+    memset(kloc, 0, sizeof kloc);
+    for (int q2i = 0; q2i < 7; q2i++)
         for (int j = 0; j < 12; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += ka[i][q2i] * bg[q2i][j];
-            kb[i][j] = s;
+            double b = bl[q2i][j];
+            if (b == 0.0) continue;
+            for (int i = 0; i < 7; i++) kb[i][j] += ka[i][q2i] * b;
         }
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += bg[q2i][i] * kb[q2i][j];
-            k[12 * i + j] = s;
+    for (int q2i = 0; q2i < 7; q2i++)
+        for (int i = 0; i < 12; i++) {
+            double b = bl[q2i][i];
+            if (b == 0.0) continue;
+            for (int j = 0; j < 12; j++) kloc[i][j] += b * kb[q2i][j];
         }
-    /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], D3 = (I - r1 r1^T)/l */
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            double d3 = N * ((i == j ? 1.0 : 0.0) - r1[i] * r1[j]) / l;
-            k[12 * i + j] += d3;
-            k[12 * (6 + i) + 6 + j] += d3;
-            k[12 * i + 6 + j] -= d3;
-            k[12 * (6 + i) + j] -= d3;
-        }
+    /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], locally D3 = diag(0, 1, 1)/l */
+    for (int c = 1; c < 3; c++) {
+        kloc[c][c] += N / l;
+        kloc[6 + c][6 + c] += N / l;
+        kloc[c][6 + c] -= N / l;
+        kloc[6 + c][c] -= N / l;
+    }
     /* - E Q G^T E^T + E G a r^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)] */
     double av[3] = {0.0, eta / l * (ma[0] + ma[3]) + (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
     double qg[12][12], ga[12];
@@ -340,19 +341,25 @@ static int corot_beam(const double klv[49], const double X1[3], const double X2[
     }
     for (int i = 0; i < 12; i++)
         for (int j = 0; j < 12; j++) qg[i][j] -= kel[i][j]; /* qg enters with a minus sign below */
-    double ega[12];
-    for (int b = 0; b < 4; b++) matvec3(rr, ga + 3 * b, ega + 3 * b);
+    /* - Q G^T (+ the eta terms, in qg) + G a r_l^T, r_l = [-e_x 0 e_x 0] */
+    for (int i = 0; i < 12; i++) {
+        for (int j = 0; j < 12; j++) kloc[i][j] -= qg[i][j];
+        kloc[i][0] -= ga[i];
+        kloc[i][6] += ga[i];
+    }
+    /* k = E kloc E^T, block by block: Rr blk Rr^T */
+    double rrt[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) rrt[3 * i + j] = rr[3 * j + i];
     for (int ab = 0; ab < 4; ab++)
         for (int bb = 0; bb < 4; bb++) {
-            /* global block = Rr (QG^T)_ab Rr^T */
-            double blk[9], tmp[9], out[9], rrt[9];
+            double blk[9], tmp[9], out[9];
             for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++) blk[3 * i + j] = qg[3 * ab + i][3 * bb + j], rrt[3 * i + j] = rr[3 * j + i];
+                for (int j = 0; j < 3; j++) blk[3 * i + j] = kloc[3 * ab + i][3 * bb + j];
             mul3(rr, blk, tmp);
             mul3(tmp, rrt, out);
             for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++)
-                    k[12 * (3 * ab + i) + 3 * bb + j] += -out[3 * i + j] + ega[3 * ab + i] * rv[3 * bb + j];
+                for (int j = 0; j < 3; j++) k[12 * (3 * ab + i) + 3 * bb + j] = out[3 * i + j];
         }
     return RS_OK;
 }
