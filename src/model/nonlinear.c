@@ -107,10 +107,12 @@ static void corot_local_stiffness(const rs_section *sec, double l0, double kl[49
         for (int j = 0; j < 7; j++) kl[7 * i + j] = kfull[12 * map[i] + map[j]];
 }
 
-/* The element of rs_corot_beam on its local stiffness klv (corot_local_stiffness). */
+/* The element of rs_corot_beam on its local stiffness klv
+ * (corot_local_stiffness); with sym, k is only the symmetric part of the
+ * tangent (what the assembly uses, docs/nonlinear.md 3). */
 static int corot_beam(const double klv[49], const double X1[3], const double X2[3], const double t0[9],
                       const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
-                      double k[144])
+                      double k[144], int sym)
 {
     double D[3], du[3], dx[3];
     for (int i = 0; i < 3; i++) {
@@ -347,19 +349,26 @@ static int corot_beam(const double klv[49], const double X1[3], const double X2[
         kloc[i][0] -= ga[i];
         kloc[i][6] += ga[i];
     }
-    /* k = E kloc E^T, block by block: Rr blk Rr^T */
+    /* k = E kloc E^T, block by block: Rr blk Rr^T; the symmetric part is
+     * E sym(kloc) E^T, its lower blocks the transposes of the upper ones */
+    if (sym)
+        for (int i = 0; i < 12; i++)
+            for (int j = i + 1; j < 12; j++) kloc[i][j] = kloc[j][i] = 0.5 * (kloc[i][j] + kloc[j][i]);
     double rrt[9];
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) rrt[3 * i + j] = rr[3 * j + i];
     for (int ab = 0; ab < 4; ab++)
-        for (int bb = 0; bb < 4; bb++) {
+        for (int bb = sym ? ab : 0; bb < 4; bb++) {
             double blk[9], tmp[9], out[9];
             for (int i = 0; i < 3; i++)
                 for (int j = 0; j < 3; j++) blk[3 * i + j] = kloc[3 * ab + i][3 * bb + j];
             mul3(rr, blk, tmp);
             mul3(tmp, rrt, out);
             for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++) k[12 * (3 * ab + i) + 3 * bb + j] = out[3 * i + j];
+                for (int j = 0; j < 3; j++) {
+                    k[12 * (3 * ab + i) + 3 * bb + j] = out[3 * i + j];
+                    if (sym) k[12 * (3 * bb + j) + 3 * ab + i] = out[3 * i + j];
+                }
         }
     return RS_OK;
 }
@@ -372,7 +381,7 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
     double l0 = sqrt(dot3(D, D));
     if (!(l0 > 0.0)) return RS_ERR_NUMERIC;
     corot_local_stiffness(sec, l0, kl);
-    return corot_beam(kl, X1, X2, t0, u1, u2, E1, E2, f, k);
+    return corot_beam(kl, X1, X2, t0, u1, u2, E1, E2, f, k, 0);
 }
 
 /* ---- the assembled nonlinear problem ------------------------------------- */
@@ -408,6 +417,7 @@ typedef struct nl_work {
     int n_pair;       /* node pairs one turn apart along the wire, for the coil-contact check */
     int *pair;        /* n_pair x 2 */
     rs_triplet *kt;   /* tangent, full element blocks */
+    int kt_laid;      /* kt's rows and columns are those of every tangent assembly */
     rs_solver *solver;
     int iterations;   /* total Newton iterations */
     double rho;       /* fast sweep: residual ratio of the last corrector iteration of the offset's last point */
@@ -472,28 +482,32 @@ static int nl_assemble(nl_work *w, int tangent)
 {
     const rs_model *m = w->m;
     memset(w->fint, 0, (size_t)m->n_dof * sizeof *w->fint);
-    if (tangent) w->kt->nnz = 0;
+    if (tangent && !w->kt_laid) w->kt->nnz = 0;
+    size_t pos = 0; /* once laid out, the triplets keep their places: only the values are written */
     for (int e = 0; e < w->n_elem; e++) {
         int a = w->elem[2 * e], b = w->elem[2 * e + 1];
         double fe[12], ke[144];
         int st = corot_beam(w->kl + 49 * e, m->node_xyz + 3 * a, m->node_xyz + 3 * b, w->t0 + 9 * e, w->ut + 3 * a,
-                            w->ut + 3 * b, w->rot + 9 * a, w->rot + 9 * b, fe, tangent ? ke : NULL);
+                            w->ut + 3 * b, w->rot + 9 * a, w->rot + 9 * b, fe, tangent ? ke : NULL, 1);
         if (st != RS_OK) return st;
         int dof[12];
         for (int c = 0; c < 6; c++) dof[c] = 6 * a + c, dof[6 + c] = 6 * b + c;
         for (int i = 0; i < 12; i++) w->fint[dof[i]] += fe[i];
         if (!tangent) continue;
-        /* symmetric part (docs/nonlinear.md 3: the skew part vanishes at
-         * equilibrium when no moments are applied); every entry is added,
-         * zeros too, so the pattern never changes */
+        /* the symmetric part (docs/nonlinear.md 3: the skew part vanishes
+         * at equilibrium when no moments are applied); every entry is
+         * added, zeros too, so the pattern never changes */
         for (int i = 0; i < 12; i++)
             for (int j = 0; j < 12; j++) {
                 int gi = dof[i], gj = dof[j];
                 if (gi > gj) continue;
-                double v = 0.5 * (ke[12 * i + j] + ke[12 * j + i]);
-                if (rs_triplet_add(w->kt, gi, gj, v) != RS_OK) return RS_ERR_NOMEM;
+                if (w->kt_laid)
+                    w->kt->val[pos++] = ke[12 * i + j];
+                else if (rs_triplet_add(w->kt, gi, gj, ke[12 * i + j]) != RS_OK)
+                    return RS_ERR_NOMEM;
             }
     }
+    if (tangent) w->kt_laid = 1;
     return RS_OK;
 }
 
