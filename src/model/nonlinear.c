@@ -94,9 +94,25 @@ static void ts_inverse(const double th[3], double t[9], double *c2_out, double *
 }
 
 /* ---- the corotational element ------------------------------------------- */
-int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
-                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
-                  double k[144])
+/* (N6) the local stiffness: the linear element (H8) on (u_bar, theta_bar_1,
+ * theta_bar_2) at the reference length l0; with no local transverse
+ * displacement only its axial and rotational rows remain.  It depends on the
+ * reference only, so the assembly computes it once per element. */
+static void corot_local_stiffness(const rs_section *sec, double l0, double kl[49])
+{
+    double kfull[144];
+    rs_beam_stiffness_local(sec, l0, kfull);
+    static const int map[7] = {0, 3, 4, 5, 9, 10, 11};
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 7; j++) kl[7 * i + j] = kfull[12 * map[i] + map[j]];
+}
+
+/* The element of rs_corot_beam on its local stiffness klv
+ * (corot_local_stiffness); with sym, k is only the symmetric part of the
+ * tangent (what the assembly uses, docs/nonlinear.md 3). */
+static int corot_beam(const double klv[49], const double X1[3], const double X2[3], const double t0[9],
+                      const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                      double k[144], int sym)
 {
     double D[3], du[3], dx[3];
     for (int i = 0; i < 3; i++) {
@@ -170,14 +186,8 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
         rot_log_dev(dev, th[node]);
         if (!(dot3(th[node], th[node]) < 2.0)) return RS_ERR_NUMERIC; /* local rotation beyond 1.4 rad */
     }
-    /* (N6) local stiffness: the linear element (H8) on (u_bar, theta_bar_1,
-     * theta_bar_2); with no local transverse displacement only its axial
-     * and rotational rows remain */
-    double kfull[144], kl[7][7];
-    rs_beam_stiffness_local(sec, l0, kfull);
-    static const int map[7] = {0, 3, 4, 5, 9, 10, 11};
-    for (int i = 0; i < 7; i++)
-        for (int j = 0; j < 7; j++) kl[i][j] = kfull[12 * map[i] + map[j]];
+    /* (N6) local forces f_l = K_l p_l */
+    const double (*kl)[7] = (const double (*)[7])klv;
     double pl[7] = {ubar, th[0][0], th[0][1], th[0][2], th[1][0], th[1][1], th[1][2]}, fl[7];
     for (int i = 0; i < 7; i++) {
         fl[i] = 0.0;
@@ -218,34 +228,31 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
     }
     if (!k) return RS_OK;
 
-    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ---- */
-    /* B (7 x 12, global) = [r; P E^T] */
-    double bg[7][12];
-    for (int j = 0; j < 12; j++) bg[0][j] = rv[j];
-    for (int i = 0; i < 6; i++)
-        for (int b = 0; b < 4; b++)
-            for (int c = 0; c < 3; c++) /* (P_b Rr^T)_c = sum_k P[i][3b+k] Rr[c][k] */
-                bg[1 + i][3 * b + c] =
-                    p[i][3 * b] * rr[3 * c] + p[i][3 * b + 1] * rr[3 * c + 1] + p[i][3 * b + 2] * rr[3 * c + 2];
-    /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)) */
-    double ba[7][7], ka[7][7], w[7][7];
-    memset(ba, 0, sizeof ba);
-    ba[0][0] = 1.0;
-    for (int node = 0; node < 2; node++)
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++) ba[1 + 3 * node + i][1 + 3 * node + j] = tinv[node][3 * i + j];
-    for (int i = 0; i < 7; i++)
-        for (int j = 0; j < 7; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += kl[i][q2i] * ba[q2i][j];
-            w[i][j] = s;
-        }
-    for (int i = 0; i < 7; i++)
-        for (int j = 0; j < 7; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += ba[q2i][i] * w[q2i][j];
-            ka[i][j] = s;
-        }
+    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ----
+     * Every term is E X E^T with E = diag(Rr, Rr, Rr, Rr), so the tangent
+     * is formed in the corotated frame (kloc) and rotated once at the end:
+     * B = [r; P E^T] = B_l E^T with B_l = [-e_x 0 e_x 0; P], D3 = (I - r1
+     * r1^T)/l = Rr diag(0, 1, 1) Rr^T / l, and r = E r_l. */
+    /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)),
+     * block by block: w = K_l B_a, then ka = B_a^T w */
+    double ka[7][7], w[7][7];
+    for (int i = 0; i < 7; i++) {
+        w[i][0] = kl[i][0];
+        for (int node = 0; node < 2; node++)
+            for (int j = 0; j < 3; j++) {
+                const double *tn = tinv[node], *kr = kl[i] + 1 + 3 * node;
+                w[i][1 + 3 * node + j] = kr[0] * tn[j] + kr[1] * tn[3 + j] + kr[2] * tn[6 + j];
+            }
+    }
+    for (int j = 0; j < 7; j++) {
+        ka[0][j] = w[0][j];
+        for (int node = 0; node < 2; node++)
+            for (int i = 0; i < 3; i++) {
+                const double *tn = tinv[node];
+                int r = 1 + 3 * node;
+                ka[r + i][j] = tn[i] * w[r][j] + tn[3 + i] * w[r + 1][j] + tn[6 + i] * w[r + 2][j];
+            }
+    }
     for (int node = 0; node < 2; node++) {
         /* K_h = [c2 (th m^T - 2 m th^T + (th.m) I) + nu S(th)^2 m th^T - S(m)/2] Ts^-1 */
         const double *t = th[node], *mm = fl + 1 + 3 * node;
@@ -263,29 +270,33 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++) ka[1 + 3 * node + i][1 + 3 * node + j] += kh[3 * i + j];
     }
-    /* K = B^T K_a B */
-    double kb[7][12];
-    for (int i = 0; i < 7; i++)
+    /* kloc = B_l^T K_a B_l, over the nonzeros of B_l only (about 26 of 84) */
+    double bl[7][12], kb[7][12], kloc[12][12];
+    memset(bl, 0, sizeof bl);
+    bl[0][0] = -1.0, bl[0][6] = 1.0;
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 12; j++) bl[1 + i][j] = p[i][j];
+    memset(kb, 0, sizeof kb);
+    memset(kloc, 0, sizeof kloc);
+    for (int q2i = 0; q2i < 7; q2i++)
         for (int j = 0; j < 12; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += ka[i][q2i] * bg[q2i][j];
-            kb[i][j] = s;
+            double b = bl[q2i][j];
+            if (b == 0.0) continue;
+            for (int i = 0; i < 7; i++) kb[i][j] += ka[i][q2i] * b;
         }
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++) {
-            double s = 0.0;
-            for (int q2i = 0; q2i < 7; q2i++) s += bg[q2i][i] * kb[q2i][j];
-            k[12 * i + j] = s;
+    for (int q2i = 0; q2i < 7; q2i++)
+        for (int i = 0; i < 12; i++) {
+            double b = bl[q2i][i];
+            if (b == 0.0) continue;
+            for (int j = 0; j < 12; j++) kloc[i][j] += b * kb[q2i][j];
         }
-    /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], D3 = (I - r1 r1^T)/l */
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            double d3 = N * ((i == j ? 1.0 : 0.0) - r1[i] * r1[j]) / l;
-            k[12 * i + j] += d3;
-            k[12 * (6 + i) + 6 + j] += d3;
-            k[12 * i + 6 + j] -= d3;
-            k[12 * (6 + i) + j] -= d3;
-        }
+    /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], locally D3 = diag(0, 1, 1)/l */
+    for (int c = 1; c < 3; c++) {
+        kloc[c][c] += N / l;
+        kloc[6 + c][6 + c] += N / l;
+        kloc[c][6 + c] -= N / l;
+        kloc[6 + c][c] -= N / l;
+    }
     /* - E Q G^T E^T + E G a r^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)] */
     double av[3] = {0.0, eta / l * (ma[0] + ma[3]) + (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
     double qg[12][12], ga[12];
@@ -332,21 +343,45 @@ int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3],
     }
     for (int i = 0; i < 12; i++)
         for (int j = 0; j < 12; j++) qg[i][j] -= kel[i][j]; /* qg enters with a minus sign below */
-    double ega[12];
-    for (int b = 0; b < 4; b++) matvec3(rr, ga + 3 * b, ega + 3 * b);
+    /* - Q G^T (+ the eta terms, in qg) + G a r_l^T, r_l = [-e_x 0 e_x 0] */
+    for (int i = 0; i < 12; i++) {
+        for (int j = 0; j < 12; j++) kloc[i][j] -= qg[i][j];
+        kloc[i][0] -= ga[i];
+        kloc[i][6] += ga[i];
+    }
+    /* k = E kloc E^T, block by block: Rr blk Rr^T; the symmetric part is
+     * E sym(kloc) E^T, its lower blocks the transposes of the upper ones */
+    if (sym)
+        for (int i = 0; i < 12; i++)
+            for (int j = i + 1; j < 12; j++) kloc[i][j] = kloc[j][i] = 0.5 * (kloc[i][j] + kloc[j][i]);
+    double rrt[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) rrt[3 * i + j] = rr[3 * j + i];
     for (int ab = 0; ab < 4; ab++)
-        for (int bb = 0; bb < 4; bb++) {
-            /* global block = Rr (QG^T)_ab Rr^T */
-            double blk[9], tmp[9], out[9], rrt[9];
+        for (int bb = sym ? ab : 0; bb < 4; bb++) {
+            double blk[9], tmp[9], out[9];
             for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++) blk[3 * i + j] = qg[3 * ab + i][3 * bb + j], rrt[3 * i + j] = rr[3 * j + i];
+                for (int j = 0; j < 3; j++) blk[3 * i + j] = kloc[3 * ab + i][3 * bb + j];
             mul3(rr, blk, tmp);
             mul3(tmp, rrt, out);
             for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++)
-                    k[12 * (3 * ab + i) + 3 * bb + j] += -out[3 * i + j] + ega[3 * ab + i] * rv[3 * bb + j];
+                for (int j = 0; j < 3; j++) {
+                    k[12 * (3 * ab + i) + 3 * bb + j] = out[3 * i + j];
+                    if (sym) k[12 * (3 * bb + j) + 3 * ab + i] = out[3 * i + j];
+                }
         }
     return RS_OK;
+}
+
+int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
+                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                  double k[144])
+{
+    double D[3] = {X2[0] - X1[0], X2[1] - X1[1], X2[2] - X1[2]}, kl[49];
+    double l0 = sqrt(dot3(D, D));
+    if (!(l0 > 0.0)) return RS_ERR_NUMERIC;
+    corot_local_stiffness(sec, l0, kl);
+    return corot_beam(kl, X1, X2, t0, u1, u2, E1, E2, f, k, 0);
 }
 
 /* ---- the assembled nonlinear problem ------------------------------------- */
@@ -371,6 +406,7 @@ typedef struct nl_work {
     int n_elem;
     int *elem;        /* n_elem x 2 node indices */
     double *t0;       /* n_elem x 9 reference frames (rows e1 e2 e3) */
+    double *kl;       /* n_elem x 49 local stiffnesses (N6) */
     double *ut;       /* n_node x 3 translations [m] */
     double *rot;      /* n_node x 9 nodal rotation from the reference, minus I */
     double *fixcur;   /* n_fixed: value now imposed on each constrained dof [m, rad] */
@@ -381,8 +417,11 @@ typedef struct nl_work {
     int n_pair;       /* node pairs one turn apart along the wire, for the coil-contact check */
     int *pair;        /* n_pair x 2 */
     rs_triplet *kt;   /* tangent, full element blocks */
+    int kt_laid;      /* kt's rows and columns are those of every tangent assembly */
     rs_solver *solver;
     int iterations;   /* total Newton iterations */
+    double rho;       /* fast sweep: residual ratio of the last corrector iteration of the offset's last point */
+    int last_it;      /* fast sweep: the iteration at which that point converged (0: none yet) */
     /* last residual evaluation */
     double res_force, res_moment, fref;
     /* saved state for step cuts */
@@ -395,6 +434,7 @@ static void nl_free(nl_work *w)
     free(w->elem);
     free(w->pair);
     free(w->t0);
+    free(w->kl);
     free(w->ut);
     free(w->rot);
     free(w->fixcur);
@@ -442,28 +482,32 @@ static int nl_assemble(nl_work *w, int tangent)
 {
     const rs_model *m = w->m;
     memset(w->fint, 0, (size_t)m->n_dof * sizeof *w->fint);
-    if (tangent) w->kt->nnz = 0;
+    if (tangent && !w->kt_laid) w->kt->nnz = 0;
+    size_t pos = 0; /* once laid out, the triplets keep their places: only the values are written */
     for (int e = 0; e < w->n_elem; e++) {
         int a = w->elem[2 * e], b = w->elem[2 * e + 1];
         double fe[12], ke[144];
-        int st = rs_corot_beam(&w->sec, m->node_xyz + 3 * a, m->node_xyz + 3 * b, w->t0 + 9 * e, w->ut + 3 * a,
-                               w->ut + 3 * b, w->rot + 9 * a, w->rot + 9 * b, fe, tangent ? ke : NULL);
+        int st = corot_beam(w->kl + 49 * e, m->node_xyz + 3 * a, m->node_xyz + 3 * b, w->t0 + 9 * e, w->ut + 3 * a,
+                            w->ut + 3 * b, w->rot + 9 * a, w->rot + 9 * b, fe, tangent ? ke : NULL, 1);
         if (st != RS_OK) return st;
         int dof[12];
         for (int c = 0; c < 6; c++) dof[c] = 6 * a + c, dof[6 + c] = 6 * b + c;
         for (int i = 0; i < 12; i++) w->fint[dof[i]] += fe[i];
         if (!tangent) continue;
-        /* symmetric part (docs/nonlinear.md 3: the skew part vanishes at
-         * equilibrium when no moments are applied); every entry is added,
-         * zeros too, so the pattern never changes */
+        /* the symmetric part (docs/nonlinear.md 3: the skew part vanishes
+         * at equilibrium when no moments are applied); every entry is
+         * added, zeros too, so the pattern never changes */
         for (int i = 0; i < 12; i++)
             for (int j = 0; j < 12; j++) {
                 int gi = dof[i], gj = dof[j];
                 if (gi > gj) continue;
-                double v = 0.5 * (ke[12 * i + j] + ke[12 * j + i]);
-                if (rs_triplet_add(w->kt, gi, gj, v) != RS_OK) return RS_ERR_NOMEM;
+                if (w->kt_laid)
+                    w->kt->val[pos++] = ke[12 * i + j];
+                else if (rs_triplet_add(w->kt, gi, gj, ke[12 * i + j]) != RS_OK)
+                    return RS_ERR_NOMEM;
             }
     }
+    if (tangent) w->kt_laid = 1;
     return RS_OK;
 }
 
@@ -596,6 +640,7 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
     }
     size_t n = (size_t)m->n_dof, nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
     w->t0 = malloc((size_t)w->n_elem * 9 * sizeof *w->t0);
+    w->kl = malloc((size_t)w->n_elem * 49 * sizeof *w->kl);
     w->ut = malloc(3 * nn * sizeof *w->ut);
     w->rot = malloc(9 * nn * sizeof *w->rot);
     w->s_ut = malloc(3 * nn * sizeof *w->s_ut);
@@ -611,7 +656,7 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
     w->xp = malloc(n * sizeof *w->xp);
     w->rhs = malloc(n * sizeof *w->rhs);
     w->kt = rs_triplet_alloc(m->n_dof, (size_t)w->n_elem * 78 + 16);
-    if (!w->t0 || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->s_fix || !w->dfix || !w->rprev ||
+    if (!w->t0 || !w->kl || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->s_fix || !w->dfix || !w->rprev ||
         !w->fint || !w->fext || !w->res || !w->du || !w->xp || !w->rhs || !w->kt) {
         rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear solver (%d dofs)", m->n_dof);
         nl_free(w);
@@ -622,6 +667,9 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
         double ref[3];
         rs_model_beam_reference(m, a, b, ref);
         rs_beam_frame(m->node_xyz + 3 * a, m->node_xyz + 3 * b, ref, w->t0 + 9 * e);
+        const double *xa = m->node_xyz + 3 * a, *xb = m->node_xyz + 3 * b;
+        double dx[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+        corot_local_stiffness(&w->sec, sqrt(dot3(dx, dx)), w->kl + 49 * e);
     }
     double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (size_t i = 0; i < nn; i++)
@@ -868,10 +916,26 @@ static int nl_step_fast(nl_work *w, double omega0, double omega1, double z_a)
     int st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
     if (st != RS_OK) return st;
     nl_update(w);
-    double prev = HUGE_VAL, first = -1.0;
+    double prev = HUGE_VAL, prev2 = HUGE_VAL, dr_prev = HUGE_VAL, first = -1.0;
     int fresh = 0; /* the factorisation belongs to the current iterate's tangent */
     for (int it = 0;; it++) {
-        st = nl_assemble(w, 0);
+        /* the tangent comes with the residual where this iterate is
+         * expected to converge (the stability check needs it there; its
+         * internal forces are the residual's): residual and reaction change
+         * extrapolated to half their tolerances by the larger of the
+         * last iteration's ratio and the last point's last ratio (the
+         * modified iteration's contraction); at the first corrector
+         * iteration, when the last point converged there with a ratio that
+         * does the same.  A wrong guess is not lost: that tangent then makes
+         * a full Newton step */
+        int with_tangent = 0;
+        if (it == 1)
+            with_tangent = w->last_it == 1 && prev * w->rho <= 0.5 * w->opt.rtol;
+        else if (it >= 2) {
+            double ratio = fmax(prev / prev2, w->rho);
+            with_tangent = ratio < 1.0 && prev * ratio <= 0.5 * w->opt.rtol && dr_prev * ratio <= 0.5 * w->opt.reaction_rtol;
+        }
+        st = nl_assemble(w, with_tangent);
         if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
         nl_residual(w, omega1, z_a, 1.0, NULL);
         double rf = w->res_force / w->fref, rm = w->res_moment / (w->fref * w->lref), dr = 0.0;
@@ -885,20 +949,31 @@ static int nl_step_fast(nl_work *w, double omega0, double omega1, double z_a)
         if (!isfinite(rf) || !isfinite(rm)) return RS_ERR_NUMERIC;
         double worst = fmax(rf, rm);
         int small = worst <= w->opt.rtol || (fresh && it >= 2 && worst <= 1e3 * w->opt.rtol && worst > 0.3 * prev);
+        double rho_here = it >= 1 ? worst / prev : w->rho;
         if (small && it > 0 && dr <= w->opt.reaction_rtol) {
-            st = nl_factor_here(w, omega1);
+            w->last_it = it;
+            w->rho = rho_here;
+            st = with_tangent ? rs_solver_set_stiffness(w->solver, w->kt) : RS_OK;
+            st = st != RS_OK ? st : with_tangent ? rs_solver_factorize(w->solver, omega1) : nl_factor_here(w, omega1);
             return st == RS_CRITICAL ? NL_UNSTABLE : st;
         }
         if (it <= 1) first = fmax(first, worst);
         if (it >= w->opt.max_iter || (it >= 3 && worst > 1e3 * first)) return RS_ERR_NUMERIC;
         fresh = 0;
-        if (it > 0 && !(worst <= 0.3 * prev)) { /* slow: a new tangent (full Newton) */
+        if (with_tangent) { /* the tangent is here: a full Newton step */
+            st = rs_solver_set_stiffness(w->solver, w->kt);
+            if (st == RS_OK) st = rs_solver_factorize(w->solver, omega1);
+            if (st != RS_OK) return st;
+            fresh = 1;
+        } else if (it > 0 && !(worst <= 0.3 * prev)) { /* slow: a new tangent (full Newton) */
             st = nl_factor_here(w, omega1);
             if (st != RS_OK) return st;
             nl_residual(w, omega1, z_a, 1.0, NULL); /* nl_assemble(w, 1) recomputed fint: same values */
             fresh = 1;
         }
+        prev2 = prev;
         prev = worst;
+        dr_prev = dr;
         for (size_t k = 0; k < n; k++) w->rhs[k] = -w->res[k];
         st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
         if (st != RS_OK) return st;
@@ -915,6 +990,8 @@ static int nl_sweep_offset(nl_work *w, int pre, int n_speed, const int *order, c
 {
     int dead = pre, have = 0;
     double w_prev = 0.0;
+    w->rho = 1.0; /* no guess for the first point: the same work whichever worker does the offset */
+    w->last_it = 0;
     if (pre == RS_OK && w->opt.predictor) {
         int fs = nl_factor_here(w, 0.0); /* the tangent at rest, for the first predictor */
         if (fs == RS_ERR_NOMEM) return fs;
@@ -975,17 +1052,17 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
     if (n_threads < 1) n_threads = 1;
     nl_work **ws = calloc((size_t)n_threads, sizeof *ws);
     rs_diag **od = calloc((size_t)n_offset + 1, sizeof *od); /* per offset: messages in offset order */
+    rs_diag **td = calloc((size_t)n_threads, sizeof *td);     /* per worker: messages of its making */
     int *order = malloc(((size_t)n_speed + 1) * sizeof *order);
     size_t nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
     double *pre_ut = malloc(nn * 3 * sizeof *pre_ut), *pre_rot = malloc(nn * 9 * sizeof *pre_rot);
     double *pre_fix = malloc(nf * sizeof *pre_fix), *r = malloc(nf * (size_t)n_threads * sizeof *r);
-    int st = ws && od && order && pre_ut && pre_rot && pre_fix && r ? RS_OK : RS_ERR_NOMEM;
+    int st = ws && od && td && order && pre_ut && pre_rot && pre_fix && r ? RS_OK : RS_ERR_NOMEM;
     for (int j = 0; st == RS_OK && j < n_offset; j++)
         if (!(od[j] = rs_diag_alloc())) st = RS_ERR_NOMEM;
-    if (st != RS_OK) rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
-    /* one worker (state, tangent, solver) per thread */
     for (int t = 0; st == RS_OK && t < n_threads; t++)
-        if (!(ws[t] = nl_alloc(m, s, &o, d))) st = RS_ERR_INPUT;
+        if (!(td[t] = rs_diag_alloc())) st = RS_ERR_NOMEM;
+    if (st != RS_OK) rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
     /* speeds in increasing order (insertion sort of the indices: sweeps are
      * short), each continued from the previous one */
     for (int i = 0; st == RS_OK && i < n_speed; i++) {
@@ -993,8 +1070,21 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
         for (; q > 0 && omega[order[q - 1]] > omega[i]; q--) order[q] = order[q - 1];
         order[q] = i;
     }
-    /* stage 1, once: the precompression (no load depends on z_a at rest) */
-    int pre = st == RS_OK ? nl_march(ws[0], 1, 0.0, 1.0, 0.0, NULL, 1) : st;
+    /* one worker (state, tangent, solver) per thread, each made by its own
+     * thread; the first then does stage 1, once: the precompression (no load
+     * depends on z_a at rest), while the others are still being made */
+    int pre = st;
+    if (st == RS_OK) {
+#pragma omp parallel for num_threads(n_threads) schedule(static, 1)
+        for (int t = 0; t < n_threads; t++) {
+            ws[t] = nl_alloc(m, s, &o, td[t]);
+            if (t == 0 && ws[0]) pre = nl_march(ws[0], 1, 0.0, 1.0, 0.0, NULL, 1);
+        }
+        for (int t = 0; t < n_threads; t++) {
+            rs_diag_append(d, td[t]);
+            if (!ws[t]) st = pre = RS_ERR_INPUT;
+        }
+    }
     if (pre == RS_ERR_NOMEM) st = pre;
     if (st == RS_OK && pre == RS_OK) {
         memcpy(pre_ut, ws[0]->ut, nn * 3 * sizeof *pre_ut);
@@ -1035,8 +1125,10 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
         rs_diag_free(od[j]);
     }
     for (int t = 0; ws && t < n_threads; t++) nl_free(ws[t]);
+    for (int t = 0; td && t < n_threads; t++) rs_diag_free(td[t]);
     free(ws);
     free(od);
+    free(td);
     free(order);
     free(r);
     free(pre_ut);
