@@ -7,7 +7,7 @@
 
 static const char *const flexible_keys[] = {"elements", "damping_ratio", NULL};
 
-/* docs/trip.md 13: the bar elements per spring and the damping ratio at
+/* docs/trip.md 14: the bar elements per spring and the damping ratio at
  * each spring's first surge mode; only with spring_model = "flexible". */
 int rs_trip_case_read_flexible(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
 {

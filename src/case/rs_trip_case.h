@@ -13,7 +13,7 @@
 
 typedef enum { RS_SPRINGS_CLOSED_FORM, RS_SPRINGS_STATIC, RS_SPRINGS_CURVES, RS_SPRINGS_FLEXIBLE } rs_spring_model;
 
-/* spring_model = "flexible" (docs/trip.md 13): bars per spring and damping
+/* spring_model = "flexible" (docs/trip.md 14): bars per spring and damping
  * ratio at the first surge mode (the limit is src/dyn's RS_DYN_MAX_ELEMENTS) */
 #define RS_TRIP_FLEX_DEFAULT_ELEMENTS 24
 #define RS_TRIP_FLEX_DEFAULT_DAMPING 0.005
@@ -39,6 +39,8 @@ typedef struct rs_trip_case {
     rs_trip_params params;     /* everything but the spring laws (set by the caller) */
     int n_accel;
     double *accel;             /* spindle.acceleration, one or more values [rad/s^2] */
+    int has_deceleration;
+    double deceleration;       /* spindle.deceleration after the trip [rad/s^2] (> 0 when given) */
     rs_spring_model spring_model;
     char included[4096];       /* files read through @include, resolved, comma-separated ("" none) */
     char curves[4096];         /* spring_model = "curves:FILE": FILE resolved */

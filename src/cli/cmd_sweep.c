@@ -114,7 +114,7 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     rs_cli_io io;
     memset(&io, 0, sizeof io);
     rs_cli_io_trip_inputs(&io, &base);
-    /* flexible springs: their trip speed beside the quasi-static one (docs/trip.md 13) */
+    /* flexible springs: their trip speed beside the quasi-static one (docs/trip.md 14) */
     int flex = base.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
     rs_trip_case_free(&base);
     rs_cli_io_output(&io, "--csv", a.csv);

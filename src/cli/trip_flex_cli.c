@@ -27,7 +27,7 @@ int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_tri
 void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_trip_result *fr)
 {
     static const char *const name[2] = {"outer", "inner"};
-    fprintf(f, "\nFlexible springs (docs/trip.md 13): %d bar elements each, damping ratio %g at the first surge mode\n",
+    fprintf(f, "\nFlexible springs (docs/trip.md 14): %d bar elements each, damping ratio %g at the first surge mode\n",
             fr->elements, fr->damping_ratio);
     if (fr->status == RS_OK) {
         fprintf(f, "  dynamic trip speed, flexible springs:      %12.4f rpm\n", RPM(fr->omega_trip));
@@ -59,8 +59,8 @@ void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_t
 }
 
 int rs_cli_trip_flex_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
-                             const rs_trip_estimate *e, const rs_trip_result *quasi, const rs_dyn_trip_result *fr,
-                             rs_diag *d)
+                             const rs_trip_estimate *e, const rs_trip_result *quasi, const rs_trip_reset_view *reset,
+                             const rs_dyn_trip_result *fr, rs_diag *d)
 {
     /* dynamic_trip_rpm and its companions are the flexible run's; the quasi-static run beside it */
     rs_trip_result r = *quasi;
@@ -88,7 +88,7 @@ int rs_cli_trip_flex_summary(const char *path, const rs_trip_case *tc, const rs_
         {"flexible_newton_iterations", (double)fr->stats.newton_iters, 1, ""},
         {"flexible_factorisations", (double)fr->stats.lin_setups, 1, ""},
     };
-    return rs_trip_write_summary_rows(path, tc, st, e, &r, rows, (int)(sizeof rows / sizeof rows[0]), d);
+    return rs_trip_write_summary_rows(path, tc, st, e, &r, reset, rows, (int)(sizeof rows / sizeof rows[0]), d);
 }
 
 void rs_cli_trip_flex_sibling(char *out, size_t len, const char *path)

@@ -15,7 +15,7 @@
  *     (M + gamma C + gamma^2 (K - omega^2 Mc)) x2 = M r2 + gamma K_t r1,
  *     x1 = r1 + gamma x2,
  * a sparse symmetric system of the size of x, the "effective stiffness" of
- * Newmark-type integrators (docs/trip.md 13.2).  Locked body coordinates
+ * Newmark-type integrators (docs/trip.md 14.2).  Locked body coordinates
  * have zero rates: their rows of I - gamma J are the identity.  The solver
  * is "matrix embedded": CVODE calls solve without a matrix and this file
  * builds the reduced one from gamma and the current speed.  The

@@ -7,7 +7,7 @@
 #include "rs_trip.h"
 #include "rs_util.h"
 
-/* Conventions (docs/trip.md section 13).  SI throughout.  z is the radial
+/* Conventions (docs/trip.md section 14).  SI throughout.  z is the radial
  * coordinate along the hole, from the shaft axis, outward positive, in the
  * frame turning at omega(t) = omega_0 + beta t.
  *
@@ -161,7 +161,7 @@ double rs_dyn_surge_omega(const rs_dyn_spring *sp);
  * unilateral contact: it lifts off its seat when its compressive force falls
  * through zero and lands (inelastically) when its gap closes.  Verified: the
  * monotone sequences (each plunger leaves its seat once); the others run but
- * are not verified (docs/trip.md 13.6).  Oil (buoyancy of plungers and
+ * are not verified (docs/trip.md 14.6).  Oil (buoyancy of plungers and
  * springs, film drag) and the axis offset as in docs/trip.md 11; gravity is
  * not modelled (refused by rs_dyn_trip_check). */
 #define RS_DYN_DEFAULT_ELEMENTS 24

@@ -23,7 +23,7 @@ enum {
 };
 /* Coordinates: the plungers, then the gap of each spring end off its seat
  * (end k = 2 i + e of spring i, 0 outer, 1 inner; e = 0 inward, 1 outward),
- * locked at 0 while the end sits on its seat (docs/trip.md 13). */
+ * locked at 0 while the end sits on its seat (docs/trip.md 14). */
 enum { Q1 = 0, Q2 = 1, GAP0 = 2, N_Q = 6 };
 /* A plunger's mode: held at a stop or stuck by static friction, or sliding. */
 enum { AT_BASE, AT_TOP, STUCK, SLIDE_OUT, SLIDE_IN };
@@ -268,7 +268,7 @@ static double surge_hz(const rs_spring *sp, const rs_dyn_flexible *fx, rs_diag *
 int rs_dyn_trip_check(const rs_trip_params *p, const rs_dyn_flexible *fx, rs_diag *d)
 {
     int bad = 0;
-    const char *why = "is not modelled with spring_model = \"flexible\" (docs/trip.md 13): use \"closed_form\"";
+    const char *why = "is not modelled with spring_model = \"flexible\" (docs/trip.md 14): use \"closed_form\"";
     if (p->env.gravity > 0.0) rs_diag_error(d, NULL, 0, "environment.gravity", "%s", why), bad = 1;
     if (fx->elements != 0 && (fx->elements < 2 || fx->elements > RS_DYN_MAX_ELEMENTS))
         rs_diag_error(d, NULL, 0, "flexible.elements", "must be 2..%d (got %d)", RS_DYN_MAX_ELEMENTS,
@@ -376,7 +376,7 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
                 rs_diag_error(d, NULL, 0, "trip",
                               "flexible springs: the run failed after %ld reseat(s) of the outer plunger and %ld "
                               "landing(s) of a spring end; such non-monotone sequences are not verified with "
-                              "flexible springs (docs/trip.md 13.6)", r->n_reseats, r->n_landings);
+                              "flexible springs (docs/trip.md 14.6)", r->n_reseats, r->n_landings);
             goto done;
         }
         t = rs_dyn_state(s, F.x, F.v);
