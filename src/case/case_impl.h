@@ -84,6 +84,12 @@ void rs_cfg_record_lines(const config_setting_t *s, const char *prefix, rs_case_
 /* Open and parse path; on failure report "FILE:LINE: error: TEXT" and return
  * RS_ERR_INPUT (cfg destroyed). */
 int rs_cfg_open(rs_reader *r, config_t *cfg);
+/* rs_cfg_open in two steps, so that a file read once can be parsed many
+ * times (rs_trip_source): check r->path (regular file, pre-scan, @include
+ * files) and read it into *text (malloc'd, caller frees); RS_OK,
+ * RS_ERR_INPUT or RS_ERR_NOMEM.  Then parse text into cfg (destroyed on failure). */
+int rs_cfg_read_text(rs_reader *r, char **text);
+int rs_cfg_parse(rs_reader *r, const char *text, config_t *cfg);
 
 /* Trip case pieces of the environment (trip_env_cfg.c, docs/trip.md section 11):
  * plunger j's density and film settings (j = 0 outer, 1 inner), and the
@@ -92,5 +98,9 @@ struct rs_trip_case;
 int rs_trip_case_read_plunger_env(rs_reader *r, const config_setting_t *g, const char *gname, int j,
                                   struct rs_trip_case *tc);
 int rs_trip_case_read_environment(rs_reader *r, const config_setting_t *root, struct rs_trip_case *tc);
+
+/* A trip case's tolerances and acceptance band (tolerance_cfg.c, docs/studies.md), read
+ * before the overrides so that the nominal values are the case's.  RS_OK or RS_ERR_INPUT. */
+int rs_trip_case_read_tolerances(rs_reader *r, const config_setting_t *root, struct rs_trip_case *tc);
 
 #endif /* RS_CASE_IMPL_H */

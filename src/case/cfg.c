@@ -79,8 +79,9 @@ static int check_includes(rs_reader *top, const char *path, int depth)
     return status;
 }
 
-int rs_cfg_open(rs_reader *r, config_t *cfg)
+int rs_cfg_read_text(rs_reader *r, char **text)
 {
+    *text = NULL;
     struct stat st;
     if (stat(r->path, &st) == 0 && !S_ISREG(st.st_mode)) {
         rs_diag_error(r->diag, r->path, 0, NULL, "the case file is a %s, not a regular file",
@@ -90,24 +91,48 @@ int rs_cfg_open(rs_reader *r, config_t *cfg)
     int status = rs_cfg_prescan(r);
     if (status == RS_OK) status = check_includes(r, r->path, 0);
     if (status != RS_OK) return status == RS_ERR_NOMEM ? status : RS_ERR_INPUT;
+    FILE *f = fopen(r->path, "rb");
+    char *buf = f ? malloc(RS_CASE_MAX_BYTES + 1) : NULL;
+    size_t n = buf ? fread(buf, 1, RS_CASE_MAX_BYTES + 1, f) : 0;
+    int bad = !f || !buf || ferror(f) || n > RS_CASE_MAX_BYTES;
+    if (f) fclose(f);
+    if (bad) {
+        free(buf);
+        if (f && !buf) return RS_ERR_NOMEM;
+        rs_diag_error(r->diag, r->path, 0, NULL, "cannot read the case file (missing or unreadable)");
+        return RS_ERR_INPUT;
+    }
+    buf[n] = '\0';
+    *text = buf;
+    return RS_OK;
+}
+
+int rs_cfg_parse(rs_reader *r, const char *text, config_t *cfg)
+{
     config_init(cfg);
     /* @include "FILE" resolves against the case file's folder, like every path in it */
     char dir[4096];
     const char *slash = strrchr(r->path, '/');
     snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - r->path) : 1, slash ? (slash == r->path ? "/" : r->path) : ".");
     config_set_include_dir(cfg, dir);
-    if (config_read_file(cfg, r->path) == CONFIG_TRUE) return RS_OK;
-    if (config_error_type(cfg) == CONFIG_ERR_FILE_IO)
-        rs_diag_error(r->diag, r->path, 0, NULL, "cannot read the case file (missing or unreadable)");
-    else {
-        const char *text = config_error_text(cfg);
-        const char *hint = strstr(text, "array") ? " (an array [...] holds one type; use a list (...) to mix)"
-                                                 : " (libconfig syntax: name = value;)";
-        rs_diag_error(r->diag, config_error_file(cfg) ? config_error_file(cfg) : r->path,
-                      config_error_line(cfg), NULL, "%s%s", text, hint);
-    }
+    if (config_read_string(cfg, text) == CONFIG_TRUE) return RS_OK;
+    const char *what = config_error_text(cfg);
+    const char *hint = strstr(what, "array") ? " (an array [...] holds one type; use a list (...) to mix)"
+                                             : " (libconfig syntax: name = value;)";
+    rs_diag_error(r->diag, config_error_file(cfg) ? config_error_file(cfg) : r->path, config_error_line(cfg), NULL,
+                  "%s%s", what, hint);
     config_destroy(cfg);
     return RS_ERR_INPUT;
+}
+
+int rs_cfg_open(rs_reader *r, config_t *cfg)
+{
+    char *text;
+    int status = rs_cfg_read_text(r, &text);
+    if (status != RS_OK) return status == RS_ERR_NOMEM ? status : RS_ERR_INPUT;
+    status = rs_cfg_parse(r, text, cfg);
+    free(text);
+    return status;
 }
 
 int rs_cfg_check_keys(rs_reader *r, const config_setting_t *group, const char *parent,
@@ -119,15 +144,16 @@ int rs_cfg_check_keys(rs_reader *r, const config_setting_t *group, const char *p
         const char *name = config_setting_name(s);
         if (!name) continue;
         int ok = 0, best = -1, best_d = 1 << 30;
+        for (int k = 0; known[k] && !ok; k++) ok = strcmp(name, known[k]) == 0;
+        if (ok) continue;
+        /* the suggestion only for an unknown name (the distances are most of a case load's time) */
         for (int k = 0; known[k]; k++) {
-            if (strcmp(name, known[k]) == 0) ok = 1;
             int dist = rs_edit_distance(name, known[k]);
             if (dist < best_d) {
                 best_d = dist;
                 best = k;
             }
         }
-        if (ok) continue;
         char path[256];
         rs_cfg_path(path, sizeof path, parent, name);
         if (best >= 0)

@@ -21,6 +21,22 @@ typedef struct rs_case_override {
     const char *value; /* borrowed */
 } rs_case_override;
 
+/* One entry of a trip case's tolerances = ( { setting; plus_minus; distribution; }, ... )
+ * (rotspring tolerance, docs/studies.md): a numeric setting the case gives, varied about
+ * its value in the case.  normal: the band +-plus_minus is +-3 sigma; uniform: flat over it. */
+#define RS_TRIP_MAX_TOLERANCES 32
+typedef enum { RS_DIST_NORMAL, RS_DIST_UNIFORM } rs_distribution;
+typedef struct rs_tolerance {
+    char setting[128];      /* key as --set takes it: "springs.[0].wire_diameter" */
+    double nominal;         /* its value in the case [SI of dim] */
+    double plus_minus;      /* half band [SI of dim], > 0 */
+    rs_distribution distribution;
+    rs_dim dim;             /* the setting's dimension, from its value or plus_minus (RS_DIM_NONE: plain) */
+    char unit[32];          /* the unit plus_minus is written in, for tables ("" = SI) */
+    double unit_scale;      /* SI per that unit (1 for SI) */
+    int line;               /* line of the entry in the case */
+} rs_tolerance;
+
 typedef struct rs_trip_case {
     char path[4096];
     int n_lines;
@@ -46,7 +62,26 @@ typedef struct rs_trip_case {
     double reference_temperature; /* environment.reference_temperature [K]; default 293.15 */
     double expansion_per_kelvin;  /* environment.expansion_per_kelvin [1/K]; 0 = none (the
                                      params' lengths are already expanded) */
+    /* the study's inputs (tolerance_cfg.c); other commands ignore them */
+    int n_tolerances;
+    rs_tolerance tolerances[RS_TRIP_MAX_TOLERANCES];
+    int has_acceptance;
+    double acceptance[2];         /* acceptance = [low, high] trip speed [rad/s] */
 } rs_trip_case;
+
+/* A trip case file checked and read into memory once, to be loaded many
+ * times with different overrides (one per Monte Carlo sample) without
+ * reading the file again.  The text is parsed afresh by each load. */
+typedef struct rs_trip_source {
+    char path[4096];
+    char *text;
+} rs_trip_source;
+/* RS_OK, or RS_ERR_INPUT / RS_ERR_NOMEM with "FILE:LINE: error:" messages in d. */
+int rs_trip_source_read(const char *path, rs_trip_source *src, rs_diag *d);
+void rs_trip_source_free(rs_trip_source *src); /* accepts a zeroed one */
+/* rs_trip_case_load from a source (which must outlive nothing: tc copies what it keeps). */
+int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
+                             rs_diag *d);
 
 /* Read path, apply the overrides (n may be 0), validate, fill tc.  Messages
  * "FILE:LINE: error: SETTING: ..." in d.  RS_OK or RS_ERR_INPUT (tc then holds

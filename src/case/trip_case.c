@@ -10,7 +10,8 @@
 #include "rs_trip_case.h"
 
 static const char *const top_keys[] = {"springs", "inner_plunger", "outer_plunger", "spindle",
-                                       "spring_model", "adjustment", "simulation", "environment", NULL};
+                                       "spring_model", "adjustment", "simulation", "environment", "tolerances",
+                                       "acceptance", NULL};
 static const char *const inner_keys[] = {"mass", "eccentricity", "travel", "friction", "spring",
                                          "spring_inner_end", "density", "clearance", "guided_length",
                                          "diameter", NULL};
@@ -443,17 +444,36 @@ static int read_simulation(rs_reader *r, const config_setting_t *root, rs_trip_c
     return ok ? RS_OK : RS_ERR_INPUT;
 }
 
-int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
+int rs_trip_source_read(const char *path, rs_trip_source *src, rs_diag *d)
 {
+    memset(src, 0, sizeof *src);
+    snprintf(src->path, sizeof src->path, "%s", path);
+    rs_reader r = {src->path, d};
+    return rs_cfg_read_text(&r, &src->text);
+}
+
+void rs_trip_source_free(rs_trip_source *src)
+{
+    free(src->text);
+    src->text = NULL;
+}
+
+int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
+                             rs_diag *d)
+{
+    const char *path = src->path;
     memset(tc, 0, sizeof *tc);
     snprintf(tc->path, sizeof tc->path, "%s", path);
     rs_trip_params_init(&tc->params);
     rs_reader r = {path, d};
     config_t cfg;
-    if (rs_cfg_open(&r, &cfg) != RS_OK) return RS_ERR_INPUT;
+    if (rs_cfg_parse(&r, src->text, &cfg) != RS_OK) return RS_ERR_INPUT;
+    /* the tolerances' nominal values are the case's own, before any override */
+    int first = d->n_errors;
+    const config_setting_t *root = config_root_setting(&cfg);
+    rs_trip_case_read_tolerances(&r, root, tc);
     int before = d->n_errors;
     for (int i = 0; i < n_ov; i++) apply_override(&r, &cfg, &ov[i]);
-    const config_setting_t *root = config_root_setting(&cfg);
     if (d->n_errors == before) {
         rs_cfg_check_keys(&r, root, "", top_keys);
         int springs_ok = read_springs(&r, root, tc) == RS_OK;
@@ -472,15 +492,25 @@ int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs
         if (d->n_errors == before) rs_trip_case_read_environment(&r, root, tc);
         rs_cfg_included(&cfg, path, tc->included, sizeof tc->included);
     }
-    if (d->n_errors == before) rs_cfg_record_lines(root, "", tc->lines, &tc->n_lines, RS_CASE_MAX_LINES);
+    if (d->n_errors == first) rs_cfg_record_lines(root, "", tc->lines, &tc->n_lines, RS_CASE_MAX_LINES);
     config_destroy(&cfg);
-    if (d->n_errors > before) {
+    if (d->n_errors > first) {
         rs_trip_case_free(tc);
         return RS_ERR_INPUT;
     }
     tc->diag = d;
     rs_diag_set_locator(d, rs_trip_case_locate, tc);
     return RS_OK;
+}
+
+int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
+{
+    rs_trip_source src;
+    memset(tc, 0, sizeof *tc);
+    int status = rs_trip_source_read(path, &src, d);
+    if (status == RS_OK) status = rs_trip_case_load_source(&src, ov, n_ov, tc, d);
+    rs_trip_source_free(&src);
+    return status == RS_OK ? RS_OK : RS_ERR_INPUT;
 }
 
 /* Screwing the bushing in by `turns` moves both plungers' rest position

@@ -1,0 +1,226 @@
+/* tolerance_cfg.c: a trip case's tolerances = ( {...}, ... ) and acceptance = [low, high] (docs/studies.md) */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "case_impl.h"
+#include "rs_trip_case.h"
+
+static const char *const entry_keys[] = {"setting", "plus_minus", "distribution", NULL};
+
+/* The dimension a unit string belongs to: the first that parses it (units
+ * name one dimension each, docs/theory.md "Units"); RS_DIM_NONE for a bare
+ * number, -1 when nothing parses it. */
+static int dim_of(const char *text)
+{
+    double v;
+    char why[128];
+    if (!rs_unit_has_unit(text)) return rs_unit_parse(text, RS_DIM_NONE, &v, why, sizeof why) == RS_OK ? RS_DIM_NONE : -1;
+    for (int dim = RS_DIM_LENGTH; dim < RS_DIM_COUNT; dim++)
+        if (rs_unit_parse(text, (rs_dim)dim, &v, why, sizeof why) == RS_OK) return dim;
+    return -1;
+}
+
+/* The unit part of "0.01 mm" ("mm"), "" for a bare number. */
+static void unit_part(const char *text, char *unit, size_t len)
+{
+    char *end;
+    strtod(text, &end);
+    while (*end == ' ' || *end == '\t') end++;
+    snprintf(unit, len, "%s", end);
+}
+
+/* A difference of two values written in unit, in SI: X unit - 0 unit, so an
+ * offset scale (degC) gives the difference in kelvin. */
+static double si_difference(double x, const char *unit, rs_dim dim)
+{
+    char a[96], b[96], why[128];
+    double va = 0, vb = 0;
+    snprintf(a, sizeof a, "%.17g %s", x, unit);
+    snprintf(b, sizeof b, "0 %s", unit);
+    if (!unit[0]) return x;
+    rs_unit_parse(a, dim, &va, why, sizeof why);
+    rs_unit_parse(b, dim, &vb, why, sizeof why);
+    return va - vb;
+}
+
+/* The setting a tolerance names, as it is in the case (before overrides):
+ * its value in SI and its dimension (from its unit; -1 when bare). */
+static int nominal_of(rs_reader *r, const config_setting_t *root, const config_setting_t *at, const char *path,
+                      const char *key, double *v, int *dim)
+{
+    const config_setting_t *s = config_setting_lookup((config_setting_t *)root, key);
+    *dim = -1;
+    if (!s) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, at), path,
+                      "%s is not in the case: a tolerance varies a numeric setting the case gives", key);
+        return RS_ERR_INPUT;
+    }
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_INT:
+    case CONFIG_TYPE_INT64: *v = (double)config_setting_get_int64(s); return RS_OK;
+    case CONFIG_TYPE_FLOAT: *v = config_setting_get_float(s); return RS_OK;
+    case CONFIG_TYPE_STRING: {
+        const char *text = config_setting_get_string(s);
+        int d = dim_of(text);
+        char why[128];
+        if (d >= 0 && rs_unit_parse(text, (rs_dim)d, v, why, sizeof why) == RS_OK) {
+            *dim = rs_unit_has_unit(text) ? d : -1;
+            return RS_OK;
+        }
+        break;
+    }
+    default: break;
+    }
+    rs_diag_error(r->diag, RS_CFG_AT(r, at), path, "%s (line %d) is not a numeric setting: it cannot be toleranced",
+                  key, rs_cfg_line(s));
+    return RS_ERR_INPUT;
+}
+
+/* One entry { setting; plus_minus; distribution; } into t; RS_OK or RS_ERR_INPUT. */
+static int read_entry(rs_reader *r, const config_setting_t *root, const config_setting_t *g, const char *path,
+                      rs_tolerance *t)
+{
+    memset(t, 0, sizeof *t);
+    t->line = rs_cfg_line(g);
+    if (config_setting_type(g) != CONFIG_TYPE_GROUP) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, g), path,
+                      "expected a group { setting = \"...\"; plus_minus = \"...\"; distribution = \"normal\"; }");
+        return RS_ERR_INPUT;
+    }
+    if (rs_cfg_check_keys(r, g, path, entry_keys)) return RS_ERR_INPUT;
+    const char *key, *pm, *dist;
+    int ok = rs_cfg_string(r, g, path, "setting", 1, NULL, &key) == RS_OK;
+    ok &= rs_cfg_string(r, g, path, "distribution", 0, "normal", &dist) == RS_OK;
+    char p_set[160], p_pm[160], p_dist[160];
+    snprintf(p_set, sizeof p_set, "%s.setting", path);
+    snprintf(p_pm, sizeof p_pm, "%s.plus_minus", path);
+    snprintf(p_dist, sizeof p_dist, "%s.distribution", path);
+    /* plus_minus: a string with a unit, or a plain number (SI) */
+    const config_setting_t *spm = config_setting_get_member(g, "plus_minus");
+    char pm_text[64] = "";
+    if (!spm) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, g), p_pm, "missing required setting");
+        ok = 0;
+    } else if (config_setting_type(spm) == CONFIG_TYPE_STRING) {
+        pm = config_setting_get_string(spm);
+        snprintf(pm_text, sizeof pm_text, "%s", pm);
+    } else if (config_setting_type(spm) == CONFIG_TYPE_FLOAT || config_setting_type(spm) == CONFIG_TYPE_INT ||
+               config_setting_type(spm) == CONFIG_TYPE_INT64) {
+        double v = config_setting_type(spm) == CONFIG_TYPE_FLOAT ? config_setting_get_float(spm)
+                                                                 : (double)config_setting_get_int64(spm);
+        snprintf(pm_text, sizeof pm_text, "%.17g", v);
+    } else {
+        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "expected a quantity (\"0.01 mm\", or a number in SI)");
+        ok = 0;
+    }
+    if (!ok) return RS_ERR_INPUT;
+    if (strlen(key) >= sizeof t->setting || !key[0]) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, config_setting_get_member(g, "setting")), p_set,
+                      "expected a setting such as \"springs.[0].wire_diameter\"");
+        return RS_ERR_INPUT;
+    }
+    snprintf(t->setting, sizeof t->setting, "%s", key);
+    if (!strcmp(dist, "normal"))
+        t->distribution = RS_DIST_NORMAL;
+    else if (!strcmp(dist, "uniform"))
+        t->distribution = RS_DIST_UNIFORM;
+    else {
+        rs_diag_error(r->diag, RS_CFG_AT(r, config_setting_get_member(g, "distribution")), p_dist,
+                      "unknown distribution \"%s\" (expected \"normal\": the band is +-3 sigma, or \"uniform\")", dist);
+        return RS_ERR_INPUT;
+    }
+    if (!strncmp(key, "tolerances", 10) || !strncmp(key, "acceptance", 10)) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, config_setting_get_member(g, "setting")), p_set,
+                      "%s is part of the study, not of the bolt", key);
+        return RS_ERR_INPUT;
+    }
+    int nominal_dim;
+    if (nominal_of(r, root, config_setting_get_member(g, "setting"), p_set, key, &t->nominal, &nominal_dim) != RS_OK)
+        return RS_ERR_INPUT;
+    int pm_dim = dim_of(pm_text);
+    char unit[32];
+    unit_part(pm_text, unit, sizeof unit);
+    if (pm_dim < 0) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "expected a number with a unit, e.g. \"0.01 mm\" (got \"%s\")",
+                      pm_text);
+        return RS_ERR_INPUT;
+    }
+    if (nominal_dim >= 0 && pm_dim != RS_DIM_NONE && pm_dim != nominal_dim) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "\"%s\" is not in the units of %s (%s, e.g. %s)", pm_text, key,
+                      rs_dim_si_unit((rs_dim)nominal_dim), rs_dim_examples((rs_dim)nominal_dim));
+        return RS_ERR_INPUT;
+    }
+    t->dim = (rs_dim)(pm_dim != RS_DIM_NONE ? pm_dim : nominal_dim >= 0 ? nominal_dim : RS_DIM_NONE);
+    double pm_number = strtod(pm_text, NULL);
+    t->plus_minus = si_difference(pm_number, unit, t->dim);
+    snprintf(t->unit, sizeof t->unit, "%s", unit);
+    t->unit_scale = unit[0] ? si_difference(1.0, unit, t->dim) : 1.0;
+    if (!(t->plus_minus > 0) || !isfinite(t->plus_minus)) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "must be positive (got \"%s\")", pm_text);
+        return RS_ERR_INPUT;
+    }
+    if (t->plus_minus >= fabs(t->nominal) && t->nominal != 0) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm,
+                      "+-%s is as large as the value of %s itself: a tolerance is a small scatter", pm_text, key);
+        return RS_ERR_INPUT;
+    }
+    return RS_OK;
+}
+
+static int read_acceptance(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
+{
+    const config_setting_t *s = config_setting_get_member(root, "acceptance");
+    if (!s) return RS_OK;
+    double *v = NULL;
+    int n = 0;
+    if (rs_cfg_values(r, root, "", "acceptance", RS_DIM_ANGULAR_SPEED, 0, 1, 0, &v, &n) != RS_OK) return RS_ERR_INPUT;
+    int ok = n == 2 && v[0] < v[1];
+    if (ok) {
+        tc->has_acceptance = 1;
+        tc->acceptance[0] = v[0];
+        tc->acceptance[1] = v[1];
+    } else
+        rs_diag_error(r->diag, RS_CFG_AT(r, s), "acceptance",
+                      "expected [\"LOW rpm\", \"HIGH rpm\"], LOW below HIGH (the trip-speed band)");
+    free(v);
+    return ok ? RS_OK : RS_ERR_INPUT;
+}
+
+int rs_trip_case_read_tolerances(rs_reader *r, const config_setting_t *root, rs_trip_case *tc)
+{
+    int status = read_acceptance(r, root, tc);
+    const config_setting_t *list = config_setting_get_member(root, "tolerances");
+    if (!list) return status;
+    if (config_setting_type(list) != CONFIG_TYPE_LIST) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, list), "tolerances",
+                      "expected a list ( { setting = \"...\"; plus_minus = \"...\"; }, ... )");
+        return RS_ERR_INPUT;
+    }
+    int n = config_setting_length(list);
+    if (n < 1 || n > RS_TRIP_MAX_TOLERANCES) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, list), "tolerances", "expected 1 to %d entries (got %d)",
+                      RS_TRIP_MAX_TOLERANCES, n);
+        return RS_ERR_INPUT;
+    }
+    for (int i = 0; i < n; i++) {
+        char path[64];
+        snprintf(path, sizeof path, "tolerances.[%d]", i);
+        const config_setting_t *g = config_setting_get_elem(list, (unsigned)i);
+        rs_tolerance *t = &tc->tolerances[tc->n_tolerances];
+        if (read_entry(r, root, g, path, t) != RS_OK) {
+            status = RS_ERR_INPUT;
+            continue;
+        }
+        for (int j = 0; j < tc->n_tolerances; j++)
+            if (!strcmp(tc->tolerances[j].setting, t->setting)) {
+                rs_diag_error(r->diag, RS_CFG_AT(r, g), path, "%s has a tolerance already (tolerances.[%d])",
+                              t->setting, j);
+                status = RS_ERR_INPUT;
+            }
+        tc->n_tolerances++;
+    }
+    return status;
+}
