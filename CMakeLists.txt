@@ -43,6 +43,9 @@ find_library(M_LIB m REQUIRED)
 # for the threads over offsets and curve rows (docs/benchmark.md)
 find_package(LAPACK REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
+# MPI (OpenMPI comes with libsundials-dev) is optional: with it, `mpirun -np N
+# rotspring tolerance ...` splits the samples over ranks (docs/studies.md 4)
+find_package(MPI COMPONENTS C QUIET)
 
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
@@ -101,11 +104,19 @@ rs_link(trip SUNDIALS::cvode SUNDIALS::nvecserial
 rs_module(case    DEPS rs_material rs_trip rs_model rs_geom rs_formula rs_util PkgConfig::LIBCONFIG)
 rs_module(curve DEPS rs_csv rs_model rs_trip rs_formula rs_util OpenMP::OpenMP_C)
 rs_module(export  DEPS rs_geom rs_formula rs_util)
-rs_module(output  DEPS rs_design rs_csv rs_case rs_modes rs_model rs_util)
+rs_module(study   DEPS rs_util LAPACK::LAPACK OpenMP::OpenMP_C)
+if(MPI_C_FOUND)
+  rs_link(study MPI::MPI_C)
+  target_compile_definitions(rs_study PRIVATE RS_HAVE_MPI=1)
+  message(STATUS "MPI found: rotspring tolerance splits samples over mpirun ranks")
+else()
+  message(STATUS "MPI not found: rotspring tolerance runs in one process")
+endif()
+rs_module(output  DEPS rs_study rs_design rs_csv rs_case rs_modes rs_model rs_util)
 target_compile_definitions(rs_output PUBLIC RS_GNUPLOT="${GNUPLOT_EXECUTABLE}")
 
 add_library(rotspring_core INTERFACE)
-target_link_libraries(rotspring_core INTERFACE rs_export rs_output rs_case rs_curve rs_trip rs_modes rs_model rs_solve
+target_link_libraries(rotspring_core INTERFACE rs_study rs_export rs_output rs_case rs_curve rs_trip rs_modes rs_model rs_solve
   rs_design rs_material rs_elem rs_geom rs_formula rs_csv rs_util)
 
 file(GLOB cli_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c")

@@ -56,6 +56,12 @@ static const cli_command commands[] = {
      "sweep CASE --set KEY=FROM:TO:STEPS [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against any numeric setting (e.g. spindle.acceleration,\n"
      "                 environment.temperature); flags knife edges where the sequence changes\n"},
+    {"tolerance", rs_cmd_tolerance,
+     "tolerance CASE [--samples N] [--seed S] [--method paper|dynamic] [--csv FILE] [--summary FILE]\n"
+     "                 [--plot FILE] [--progress]\n"
+     "                 Monte Carlo over the case's tolerances = (...): trip-speed mean, sigma, quantiles,\n"
+     "                 fraction outside acceptance = [...], sensitivities; OpenMP threads, and MPI\n"
+     "                 ranks under mpirun (docs/studies.md)\n"},
     {"adjust", rs_cmd_adjust,
      "adjust CASE [--target SPEED] [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against the adjusting-bushing setting (turns)\n"},

@@ -144,6 +144,33 @@ int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, rs_diag *d);
 int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_result *r, const rs_trip_traj *tr,
                       rs_diag *d);
 
+/* ---- tolerance studies (src/output/study_out.c, docs/studies.md) ---- */
+#include "rs_study.h"
+/* A finished study, as rotspring tolerance hands it to the report, files and figure. */
+typedef struct rs_study_report {
+    const rs_trip_case *tc;      /* its tolerances and acceptance band */
+    const char *method;          /* "paper" or "dynamic" */
+    const rs_study_plan *plan;   /* regenerates each sample's inputs */
+    uint64_t seed;
+    int threads, ranks;
+    double seconds;              /* wall time of the samples */
+    double nominal_rpm;          /* every tolerance at its nominal value */
+    const double *oat_rpm;       /* [0] nominal, [1 + 2j] tolerance j at -tol, [2 + 2j] at +tol */
+    const rs_study_stats *stats;
+    const double *share, *slope; /* regression variance shares, slopes [rpm per SI unit]; NULL: no fit */
+    double r2;
+    const double *y_rpm;         /* per sample, NAN: no trip */
+    long warned;                 /* samples that gave warnings */
+} rs_study_report;
+void rs_study_print(FILE *f, const rs_study_report *r);
+/* key,value,unit rows: samples, seed, mean_rpm, std_rpm, p00135_rpm, p50_rpm, p99865_rpm,
+ * outside_fraction ... (docs/studies.md 3). */
+int rs_study_write_summary(const char *path, const rs_study_report *r, rs_diag *d);
+/* One row per sample: sample, each tolerance's value (in the unit of its plus_minus), trip_rpm. */
+int rs_study_write_csv(const char *path, const rs_study_report *r, rs_diag *d);
+/* Histogram with the acceptance band over a tornado chart of the one-at-a-time effects. */
+int rs_study_plot(const char *path, const rs_study_report *r, rs_diag *d);
+
 /* ---- VTK (src/output/vtk.c) ---- */
 #include "rs_model.h"
 /* Write the solved helix model m (displacement u, n_dof, from

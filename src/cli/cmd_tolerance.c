@@ -1,0 +1,305 @@
+/* cmd_tolerance.c: rotspring tolerance: Monte Carlo trip-speed scatter from a trip case's tolerances */
+/* SPDX-License-Identifier: MIT */
+#include <errno.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "rs_output.h"
+#include "rs_study.h"
+
+typedef struct tolerance_args {
+    const char *case_path, *csv, *summary, *plot;
+    int method, progress;
+    long samples;
+    uint64_t seed;
+} tolerance_args;
+
+static int parse_args(int argc, char **argv, tolerance_args *a, rs_diag *d)
+{
+    memset(a, 0, sizeof *a);
+    a->method = RS_METHOD_PAPER;
+    a->samples = 1000;
+    a->seed = 1;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(arg, "--progress")) {
+            a->progress = 1;
+        } else if (!strcmp(arg, "--samples") || !strcmp(arg, "--seed") || !strcmp(arg, "--method") ||
+                   !strcmp(arg, "--csv") || !strcmp(arg, "--summary") || !strcmp(arg, "--plot")) {
+            if (!val) return rs_cli_usage_error(d, "tolerance", "%s needs a value", arg);
+            i++;
+            if (!strcmp(arg, "--samples")) {
+                int n;
+                if (rs_cli_parse_int(d, "tolerance", "--samples", val, 10, 10000000, &n) != RS_OK)
+                    return RS_ERR_USAGE;
+                a->samples = n;
+            }
+            if (!strcmp(arg, "--seed")) {
+                char *end;
+                errno = 0;
+                unsigned long long s = strtoull(val, &end, 10);
+                if (!*val || *end || val[0] == '-' || errno)
+                    return rs_cli_usage_error(d, "tolerance", "--seed expects a whole number 0 .. 2^64-1 (got \"%s\")",
+                                              val);
+                a->seed = s;
+            }
+            if (!strcmp(arg, "--method")) {
+                if (rs_cli_trip_method(d, "tolerance", val, &a->method) != RS_OK) return RS_ERR_USAGE;
+                if (a->method == (RS_METHOD_PAPER | RS_METHOD_DYNAMIC))
+                    return rs_cli_usage_error(d, "tolerance", "--method expects paper or dynamic (one per study)");
+            }
+            if (!strcmp(arg, "--csv")) a->csv = val;
+            if (!strcmp(arg, "--summary")) a->summary = val;
+            if (!strcmp(arg, "--plot")) a->plot = val;
+        } else if (arg[0] == '-' && arg[1]) {
+            return rs_cli_usage_error(d, "tolerance", "unknown option \"%s\"", arg);
+        } else if (!a->case_path) {
+            a->case_path = arg;
+        } else {
+            return rs_cli_usage_error(d, "tolerance", "more than one case file (\"%s\")", arg);
+        }
+    }
+    if (!a->case_path) return rs_cli_usage_error(d, "tolerance", "missing TRIPCASE file");
+    if (a->plot && !rs_plot_terminal(a->plot))
+        return rs_cli_usage_error(d, "tolerance", "--plot expects a .png, .svg or .pdf file (got \"%s\")", a->plot);
+    return RS_OK;
+}
+
+/* What every sample needs: the case text, its tolerances, and per-thread scratch. */
+typedef struct study_ctx {
+    const rs_trip_source *src;
+    const rs_trip_case *base; /* the tolerances */
+    int method;
+    rs_diag **diag;           /* per thread: the messages of its latest sample */
+    long *failed;             /* per thread: its failing sample (-1: none) */
+    long *warned;             /* per thread: samples that gave warnings */
+} study_ctx;
+
+/* A tolerance's value as --set takes it: SI with the SI unit (no bare-number warnings). */
+static void value_text(char *buf, size_t len, const rs_tolerance *t, double x)
+{
+    const char *unit = rs_dim_si_unit(t->dim);
+    snprintf(buf, len, "%.17g%s%s", x, unit[0] ? " " : "", unit);
+}
+
+/* The trip speed [rpm] of the case with the tolerances at x (NAN: no trip), by
+ * the same path as `sweep --set`: every value an override of the case. */
+static int eval_sample(void *vctx, int thread, long i, const double *x, double *y)
+{
+    study_ctx *c = vctx;
+    rs_diag *d = c->diag[thread];
+    rs_diag_set_locator(d, NULL, NULL);
+    memset(d, 0, sizeof *d);
+    int n = c->base->n_tolerances;
+    char values[RS_TRIP_MAX_TOLERANCES][96];
+    rs_case_override ov[RS_TRIP_MAX_TOLERANCES];
+    for (int j = 0; j < n; j++) {
+        value_text(values[j], sizeof values[j], &c->base->tolerances[j], x[j]);
+        ov[j].key = c->base->tolerances[j].setting;
+        ov[j].value = values[j];
+    }
+    *y = NAN;
+    rs_trip_case tc;
+    int status = rs_trip_case_load_source(c->src, ov, n, &tc, d);
+    if (status == RS_OK) {
+        rs_cli_laws laws;
+        memset(&laws, 0, sizeof laws);
+        status = rs_cli_trip_laws(&tc, &laws, d);
+        rs_trip_static st;
+        rs_trip_estimate e;
+        rs_trip_result r;
+        /* the slow-ramp refinement of the beta -> 0 limit (docs/trip.md) changes
+         * neither the paper's estimate nor the simulation, only the quasi-static
+         * speed, which a study does not report: off, it is most of a paper sample's time */
+        tc.params.quasi_static_ramp = -1;
+        if (status == RS_OK) status = rs_cli_trip_point(&tc, c->method, &st, &e, &r, NULL, d);
+        if (status == RS_OK) {
+            if (c->method == RS_METHOD_PAPER && e.status == RS_OK) *y = e.omega_trip / RS_RPM;
+            if (c->method == RS_METHOD_DYNAMIC && r.status == RS_OK) *y = r.omega_trip / RS_RPM;
+        }
+        rs_cli_laws_free(&laws);
+        rs_trip_case_free(&tc);
+    }
+    if (status != RS_OK) {
+        c->failed[thread] = i;
+        return status;
+    }
+    if (d->n_warnings) c->warned[thread]++;
+    return RS_OK;
+}
+
+typedef struct progress_ctx {
+    int show, ranks;
+} progress_ctx;
+
+static void show_progress(void *vctx, long done, long total, double seconds)
+{
+    const progress_ctx *p = vctx;
+    if (!p->show || seconds < 1.0) return;
+    double rate = seconds > 0 ? (double)done / seconds : 0;
+    fprintf(stderr, "\rtolerance: %ld/%ld samples%s, %.0f samples/s, %.0f s left   ", done, total,
+            p->ranks > 1 ? " (rank 0's share)" : "", rate, rate > 0 ? (double)(total - done) / rate : 0.0);
+    if (done == total) fputc('\n', stderr);
+    fflush(stderr);
+}
+
+/* Report the failing sample's messages (thread th's collector) in d. */
+static void report_failure(rs_diag *d, rs_diag *sample_diag, const rs_trip_case *base, long i, const double *x)
+{
+    if (sample_diag) rs_diag_append(d, sample_diag);
+    char what[1200] = "";
+    for (int j = 0; j < base->n_tolerances; j++) {
+        size_t used = strlen(what);
+        const rs_tolerance *t = &base->tolerances[j];
+        snprintf(what + used, sizeof what - used, "%s%s = %.6g%s%s", j ? ", " : "", t->setting, x[j] / t->unit_scale,
+                 t->unit[0] ? " " : "", t->unit);
+    }
+    if (i < 0)
+        rs_diag_error(d, base->path, 0, "tolerances", "the study stops at the nominal or one-at-a-time point %s", what);
+    else
+        rs_diag_error(d, base->path, 0, "tolerances", "the study stops at sample %ld (%s): see above", i, what);
+}
+
+int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
+{
+    tolerance_args a;
+    int status = parse_args(argc, argv, &a, d);
+    if (status != RS_OK) return status;
+    rs_trip_case base;
+    status = rs_trip_case_load(a.case_path, NULL, 0, &base, d);
+    if (status != RS_OK) return status;
+    int nt = base.n_tolerances;
+    if (nt == 0) {
+        rs_diag_error(d, a.case_path, 0, "tolerances",
+                      "the case has no tolerances = ( { setting = \"...\"; plus_minus = \"...\"; }, ... ) to study");
+        rs_trip_case_free(&base);
+        return RS_ERR_INPUT;
+    }
+    for (int j = 0; j < nt && base.spring_model == RS_SPRINGS_CURVES; j++)
+        if (!strncmp(base.tolerances[j].setting, "springs.", 8)) {
+            rs_diag_error(d, a.case_path, base.tolerances[j].line, "tolerances",
+                          "%s varies a spring, but spring_model = \"curves:...\" holds the nominal springs' FE "
+                          "curves: not supported yet (use spring_model = \"closed_form\"; docs/studies.md 6)",
+                          base.tolerances[j].setting);
+            rs_trip_case_free(&base);
+            return RS_ERR_INPUT;
+        }
+    rs_cli_io io;
+    memset(&io, 0, sizeof io);
+    rs_cli_io_trip_inputs(&io, &base);
+    rs_cli_io_output(&io, "--csv", a.csv);
+    rs_cli_io_output(&io, "--summary", a.summary);
+    rs_cli_io_figure(&io, "--plot", a.plot);
+    status = rs_cli_io_check(&io, d);
+    if (status != RS_OK) {
+        rs_trip_case_free(&base);
+        return status;
+    }
+    rs_study_mpi_init(NULL, NULL);
+    int rank = rs_study_rank(), ranks = rs_study_ranks(), threads = omp_get_max_threads();
+    rs_trip_source src;
+    status = rs_trip_source_read(a.case_path, &src, d);
+    rs_study_input inputs[RS_TRIP_MAX_TOLERANCES];
+    for (int j = 0; j < nt; j++) {
+        inputs[j].nominal = base.tolerances[j].nominal;
+        inputs[j].plus_minus = base.tolerances[j].plus_minus;
+        inputs[j].distribution = base.tolerances[j].distribution == RS_DIST_UNIFORM ? RS_STUDY_UNIFORM : RS_STUDY_NORMAL;
+    }
+    rs_study_plan plan = {nt, inputs, a.samples, a.seed};
+    study_ctx ctx = {&src, &base, a.method, calloc((size_t)threads, sizeof(rs_diag *)),
+                     calloc((size_t)threads, sizeof(long)), calloc((size_t)threads, sizeof(long))};
+    double *y = malloc((size_t)a.samples * sizeof *y), *x = malloc((size_t)nt * sizeof *x);
+    double oat[2 * RS_TRIP_MAX_TOLERANCES + 1];
+    if (status == RS_OK && (!ctx.diag || !ctx.failed || !ctx.warned || !y || !x)) status = RS_ERR_NOMEM;
+    for (int t = 0; status == RS_OK && t < threads; t++) {
+        ctx.diag[t] = rs_diag_alloc();
+        ctx.failed[t] = -1;
+        if (!ctx.diag[t]) status = RS_ERR_NOMEM;
+    }
+    /* the nominal point, then each tolerance at -tol and +tol, the others nominal */
+    for (int k = 0; status == RS_OK && k < 2 * nt + 1; k++) {
+        for (int j = 0; j < nt; j++) x[j] = inputs[j].nominal;
+        if (k > 0) x[(k - 1) / 2] += (k % 2 ? -1 : 1) * inputs[(k - 1) / 2].plus_minus;
+        status = eval_sample(&ctx, 0, -1, x, &oat[k]);
+        if (k == 0 && status == RS_OK) rs_diag_append(d, ctx.diag[0]); /* the nominal's warnings, once */
+        if (status != RS_OK) report_failure(d, ctx.diag[0], &base, -1, x);
+    }
+    if (status == RS_OK && rank == 0) {
+        printf("Tolerance study of %s: %ld samples, seed %llu, %s, %d thread%s x %d process%s\n", a.case_path,
+               a.samples, (unsigned long long)a.seed,
+               a.method == RS_METHOD_PAPER ? "the paper's estimate (P34-P41)" : "the time-domain simulation", threads,
+               threads == 1 ? "" : "s", ranks, ranks == 1 ? "" : "es");
+        fflush(stdout);
+    }
+    double t0 = omp_get_wtime();
+    long failed = -1;
+    if (status == RS_OK) {
+        long first, last;
+        rs_study_block(a.samples, rank, ranks, &first, &last);
+        progress_ctx pc = {rank == 0 && (a.progress || isatty(2)), ranks};
+        status = rs_study_run(&plan, first, last, threads, eval_sample, &ctx, show_progress, &pc, y + first, &failed);
+        status = rs_study_gather(y, a.samples, status, &failed);
+        if (status != RS_OK && failed >= 0) {
+            rs_diag *fd = NULL;
+            for (int t = 0; t < threads; t++)
+                if (ctx.failed[t] == failed) fd = ctx.diag[t];
+            rs_study_sample(&plan, failed, x);
+            report_failure(d, fd, &base, failed, x);
+        }
+    }
+    double seconds = omp_get_wtime() - t0;
+    long warned = 0;
+    for (int t = 0; ctx.warned && t < threads; t++) warned += ctx.warned[t];
+    rs_study_stats stats;
+    double share[RS_TRIP_MAX_TOLERANCES], slope[RS_TRIP_MAX_TOLERANCES], r2 = NAN;
+    int have_shares = 0;
+    if (status == RS_OK && rank == 0) {
+        double lo = base.has_acceptance ? base.acceptance[0] / RS_RPM : 0, hi = base.has_acceptance ? base.acceptance[1] / RS_RPM : 0;
+        status = rs_study_statistics(y, a.samples, lo, hi, &stats);
+        if (status == RS_ERR_PHYSICS)
+            rs_diag_error(d, a.case_path, 0, "tolerances", "no sample trips: there are no trip-speed statistics");
+        double *xs = status == RS_OK ? malloc((size_t)a.samples * (size_t)nt * sizeof *xs) : NULL;
+        if (status == RS_OK && !xs) status = RS_ERR_NOMEM;
+        if (status == RS_OK) {
+            for (long i = 0; i < a.samples; i++) rs_study_sample(&plan, i, xs + i * nt);
+            have_shares = rs_study_variance_shares(xs, y, a.samples, nt, slope, share, &r2) == RS_OK;
+        }
+        free(xs);
+    }
+    if (status == RS_OK && rank == 0) {
+        rs_study_report rep = {&base, a.method == RS_METHOD_PAPER ? "paper" : "dynamic", &plan, a.seed, threads, ranks,
+                               seconds, oat[0], oat, &stats, have_shares ? share : NULL, have_shares ? slope : NULL,
+                               r2, y, warned};
+        rs_study_print(stdout, &rep);
+        if (status == RS_OK && a.csv) {
+            status = rs_study_write_csv(a.csv, &rep, d);
+            if (status == RS_OK) fprintf(stderr, "CSV written to %s\n", rs_cli_out_name(a.csv));
+        }
+        if (status == RS_OK && a.summary) {
+            status = rs_study_write_summary(a.summary, &rep, d);
+            if (status == RS_OK) fprintf(stderr, "Summary written to %s\n", rs_cli_out_name(a.summary));
+        }
+        if (status == RS_OK && a.plot) {
+            status = rs_study_plot(a.plot, &rep, d);
+            if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
+        }
+    }
+    for (int t = 0; ctx.diag && t < threads; t++) rs_diag_free(ctx.diag[t]);
+    free(ctx.diag);
+    free(ctx.failed);
+    free(ctx.warned);
+    free(y);
+    free(x);
+    rs_trip_source_free(&src);
+    rs_trip_case_free(&base);
+    if (rank != 0) { /* rank 0 speaks for all */
+        d->n = d->n_dropped = 0;
+    }
+    rs_study_mpi_finalize();
+    return status;
+}
