@@ -79,9 +79,18 @@ typedef struct rs_trip_source {
 /* RS_OK, or RS_ERR_INPUT / RS_ERR_NOMEM with "FILE:LINE: error:" messages in d. */
 int rs_trip_source_read(const char *path, rs_trip_source *src, rs_diag *d);
 void rs_trip_source_free(rs_trip_source *src); /* accepts a zeroed one */
-/* rs_trip_case_load from a source (which must outlive nothing: tc copies what it keeps). */
+/* rs_trip_case_load from a source (tc copies what it keeps). */
 int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
                              rs_diag *d);
+/* A source parsed once, for loads that override the same settings every time
+ * (the samples of a study; one per thread, not shared): each load applies the
+ * overrides to the parsed settings in place and reads them, without parsing
+ * the text again.  The loads leave tolerances and acceptance out (the study
+ * has them from its nominal load).  NULL (message in d) on failure. */
+typedef struct rs_trip_parsed rs_trip_parsed;
+rs_trip_parsed *rs_trip_parsed_new(const rs_trip_source *src, rs_diag *d);
+void rs_trip_parsed_free(rs_trip_parsed *p); /* accepts NULL */
+int rs_trip_case_load_parsed(rs_trip_parsed *p, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d);
 
 /* Read path, apply the overrides (n may be 0), validate, fill tc.  Messages
  * "FILE:LINE: error: SETTING: ..." in d.  RS_OK or RS_ERR_INPUT (tc then holds

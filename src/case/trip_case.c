@@ -458,22 +458,21 @@ void rs_trip_source_free(rs_trip_source *src)
     src->text = NULL;
 }
 
-int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
-                             rs_diag *d)
+/* Everything of a load after parsing: the study's settings (read_study, before
+ * the overrides: their nominal values are the case's), the overrides, the
+ * readers.  cfg stays alive (the caller destroys it or keeps it). */
+static int load_config(const char *path, config_t *cfg, int read_study, const rs_case_override *ov, int n_ov,
+                       rs_trip_case *tc, rs_diag *d)
 {
-    const char *path = src->path;
     memset(tc, 0, sizeof *tc);
     snprintf(tc->path, sizeof tc->path, "%s", path);
     rs_trip_params_init(&tc->params);
     rs_reader r = {path, d};
-    config_t cfg;
-    if (rs_cfg_parse(&r, src->text, &cfg) != RS_OK) return RS_ERR_INPUT;
-    /* the tolerances' nominal values are the case's own, before any override */
     int first = d->n_errors;
-    const config_setting_t *root = config_root_setting(&cfg);
-    rs_trip_case_read_tolerances(&r, root, tc);
+    const config_setting_t *root = config_root_setting(cfg);
+    if (read_study) rs_trip_case_read_tolerances(&r, root, tc);
     int before = d->n_errors;
-    for (int i = 0; i < n_ov; i++) apply_override(&r, &cfg, &ov[i]);
+    for (int i = 0; i < n_ov; i++) apply_override(&r, cfg, &ov[i]);
     if (d->n_errors == before) {
         rs_cfg_check_keys(&r, root, "", top_keys);
         int springs_ok = read_springs(&r, root, tc) == RS_OK;
@@ -490,10 +489,9 @@ int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *
         read_adjustment(&r, root, tc);
         read_simulation(&r, root, tc);
         if (d->n_errors == before) rs_trip_case_read_environment(&r, root, tc);
-        rs_cfg_included(&cfg, path, tc->included, sizeof tc->included);
+        rs_cfg_included(cfg, path, tc->included, sizeof tc->included);
     }
     if (d->n_errors == first) rs_cfg_record_lines(root, "", tc->lines, &tc->n_lines, RS_CASE_MAX_LINES);
-    config_destroy(&cfg);
     if (d->n_errors > first) {
         rs_trip_case_free(tc);
         return RS_ERR_INPUT;
@@ -501,6 +499,48 @@ int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *
     tc->diag = d;
     rs_diag_set_locator(d, rs_trip_case_locate, tc);
     return RS_OK;
+}
+
+int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
+                             rs_diag *d)
+{
+    rs_reader r = {src->path, d};
+    config_t cfg;
+    memset(tc, 0, sizeof *tc);
+    if (rs_cfg_parse(&r, src->text, &cfg) != RS_OK) return RS_ERR_INPUT;
+    int status = load_config(src->path, &cfg, 1, ov, n_ov, tc, d);
+    config_destroy(&cfg);
+    return status;
+}
+
+struct rs_trip_parsed {
+    char path[4096];
+    config_t cfg;
+};
+
+rs_trip_parsed *rs_trip_parsed_new(const rs_trip_source *src, rs_diag *d)
+{
+    rs_trip_parsed *p = malloc(sizeof *p);
+    if (!p) return NULL;
+    snprintf(p->path, sizeof p->path, "%s", src->path);
+    rs_reader r = {src->path, d};
+    if (rs_cfg_parse(&r, src->text, &p->cfg) != RS_OK) {
+        free(p);
+        return NULL;
+    }
+    return p;
+}
+
+void rs_trip_parsed_free(rs_trip_parsed *p)
+{
+    if (!p) return;
+    config_destroy(&p->cfg);
+    free(p);
+}
+
+int rs_trip_case_load_parsed(rs_trip_parsed *p, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
+{
+    return load_config(p->path, &p->cfg, 0, ov, n_ov, tc, d);
 }
 
 int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)

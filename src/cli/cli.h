@@ -112,4 +112,25 @@ void rs_cli_laws_free(rs_cli_laws *laws);
 int rs_cli_trip_point(const rs_trip_case *tc, int method, rs_trip_static *st, rs_trip_estimate *e,
                       rs_trip_result *r, rs_trip_traj *traj, rs_diag *d);
 
+/* ---- the samples of a tolerance study (study_eval.c, docs/studies.md) ---- */
+#include "rs_study.h"
+/* The evaluation of a study of base (its tolerances) on threads threads: each
+ * sample a load of src with the tolerances as --set overrides, then the
+ * method's trip speed.  reparse: parse the case text for every sample (the
+ * direct path); else once per thread, overriding in place (the fast path,
+ * the same results).  NULL when out of memory. */
+typedef struct rs_cli_study rs_cli_study;
+rs_cli_study *rs_cli_study_new(const rs_trip_case *base, const rs_trip_source *src, int method, int threads,
+                               int reparse, rs_diag *d);
+void rs_cli_study_free(rs_cli_study *s);
+/* One point x (SI, per tolerance) on thread 0: its trip speed [rpm] (NAN: no trip),
+ * its messages appended to d.  RS_OK or the failure. */
+int rs_cli_study_point(rs_cli_study *s, const double *x, double *y_rpm, rs_diag *d);
+/* Samples [first, last) of plan into y[first..last) (rs_study_run); progress
+ * on stderr when progress is set; the lowest failing sample's messages into d. */
+int rs_cli_study_samples(rs_cli_study *s, const rs_study_plan *plan, long first, long last, int progress, int ranks,
+                         double *y, long *failed, rs_diag *d);
+/* Samples that gave warnings so far. */
+long rs_cli_study_warned(const rs_cli_study *s);
+
 #endif /* RS_CLI_H */

@@ -70,88 +70,9 @@ static int parse_args(int argc, char **argv, tolerance_args *a, rs_diag *d)
     return RS_OK;
 }
 
-/* What every sample needs: the case text, its tolerances, and per-thread scratch. */
-typedef struct study_ctx {
-    const rs_trip_source *src;
-    const rs_trip_case *base; /* the tolerances */
-    int method;
-    rs_diag **diag;           /* per thread: the messages of its latest sample */
-    long *failed;             /* per thread: its failing sample (-1: none) */
-    long *warned;             /* per thread: samples that gave warnings */
-} study_ctx;
-
-/* A tolerance's value as --set takes it: SI with the SI unit (no bare-number warnings). */
-static void value_text(char *buf, size_t len, const rs_tolerance *t, double x)
+/* Name the point the study stopped at (its own messages are in d already). */
+static void report_failure(rs_diag *d, const rs_trip_case *base, long i, const double *x)
 {
-    const char *unit = rs_dim_si_unit(t->dim);
-    snprintf(buf, len, "%.17g%s%s", x, unit[0] ? " " : "", unit);
-}
-
-/* The trip speed [rpm] of the case with the tolerances at x (NAN: no trip), by
- * the same path as `sweep --set`: every value an override of the case. */
-static int eval_sample(void *vctx, int thread, long i, const double *x, double *y)
-{
-    study_ctx *c = vctx;
-    rs_diag *d = c->diag[thread];
-    rs_diag_set_locator(d, NULL, NULL);
-    memset(d, 0, sizeof *d);
-    int n = c->base->n_tolerances;
-    char values[RS_TRIP_MAX_TOLERANCES][96];
-    rs_case_override ov[RS_TRIP_MAX_TOLERANCES];
-    for (int j = 0; j < n; j++) {
-        value_text(values[j], sizeof values[j], &c->base->tolerances[j], x[j]);
-        ov[j].key = c->base->tolerances[j].setting;
-        ov[j].value = values[j];
-    }
-    *y = NAN;
-    rs_trip_case tc;
-    int status = rs_trip_case_load_source(c->src, ov, n, &tc, d);
-    if (status == RS_OK) {
-        rs_cli_laws laws;
-        memset(&laws, 0, sizeof laws);
-        status = rs_cli_trip_laws(&tc, &laws, d);
-        rs_trip_static st;
-        rs_trip_estimate e;
-        rs_trip_result r;
-        /* the slow-ramp refinement of the beta -> 0 limit (docs/trip.md) changes
-         * neither the paper's estimate nor the simulation, only the quasi-static
-         * speed, which a study does not report: off, it is most of a paper sample's time */
-        tc.params.quasi_static_ramp = -1;
-        if (status == RS_OK) status = rs_cli_trip_point(&tc, c->method, &st, &e, &r, NULL, d);
-        if (status == RS_OK) {
-            if (c->method == RS_METHOD_PAPER && e.status == RS_OK) *y = e.omega_trip / RS_RPM;
-            if (c->method == RS_METHOD_DYNAMIC && r.status == RS_OK) *y = r.omega_trip / RS_RPM;
-        }
-        rs_cli_laws_free(&laws);
-        rs_trip_case_free(&tc);
-    }
-    if (status != RS_OK) {
-        c->failed[thread] = i;
-        return status;
-    }
-    if (d->n_warnings) c->warned[thread]++;
-    return RS_OK;
-}
-
-typedef struct progress_ctx {
-    int show, ranks;
-} progress_ctx;
-
-static void show_progress(void *vctx, long done, long total, double seconds)
-{
-    const progress_ctx *p = vctx;
-    if (!p->show || seconds < 1.0) return;
-    double rate = seconds > 0 ? (double)done / seconds : 0;
-    fprintf(stderr, "\rtolerance: %ld/%ld samples%s, %.0f samples/s, %.0f s left   ", done, total,
-            p->ranks > 1 ? " (rank 0's share)" : "", rate, rate > 0 ? (double)(total - done) / rate : 0.0);
-    if (done == total) fputc('\n', stderr);
-    fflush(stderr);
-}
-
-/* Report the failing sample's messages (thread th's collector) in d. */
-static void report_failure(rs_diag *d, rs_diag *sample_diag, const rs_trip_case *base, long i, const double *x)
-{
-    if (sample_diag) rs_diag_append(d, sample_diag);
     char what[1200] = "";
     for (int j = 0; j < base->n_tolerances; j++) {
         size_t used = strlen(what);
@@ -211,23 +132,20 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         inputs[j].distribution = base.tolerances[j].distribution == RS_DIST_UNIFORM ? RS_STUDY_UNIFORM : RS_STUDY_NORMAL;
     }
     rs_study_plan plan = {nt, inputs, a.samples, a.seed};
-    study_ctx ctx = {&src, &base, a.method, calloc((size_t)threads, sizeof(rs_diag *)),
-                     calloc((size_t)threads, sizeof(long)), calloc((size_t)threads, sizeof(long))};
-    double *y = malloc((size_t)a.samples * sizeof *y), *x = malloc((size_t)nt * sizeof *x);
+    rs_cli_study *study = status == RS_OK ? rs_cli_study_new(&base, &src, a.method, threads, 0, d) : NULL;
+    double *y = malloc((size_t)a.samples * sizeof *y), x[RS_TRIP_MAX_TOLERANCES];
     double oat[2 * RS_TRIP_MAX_TOLERANCES + 1];
-    if (status == RS_OK && (!ctx.diag || !ctx.failed || !ctx.warned || !y || !x)) status = RS_ERR_NOMEM;
-    for (int t = 0; status == RS_OK && t < threads; t++) {
-        ctx.diag[t] = rs_diag_alloc();
-        ctx.failed[t] = -1;
-        if (!ctx.diag[t]) status = RS_ERR_NOMEM;
-    }
+    if (status == RS_OK && (!study || !y)) status = RS_ERR_NOMEM;
     /* the nominal point, then each tolerance at -tol and +tol, the others nominal */
     for (int k = 0; status == RS_OK && k < 2 * nt + 1; k++) {
         for (int j = 0; j < nt; j++) x[j] = inputs[j].nominal;
         if (k > 0) x[(k - 1) / 2] += (k % 2 ? -1 : 1) * inputs[(k - 1) / 2].plus_minus;
-        status = eval_sample(&ctx, 0, -1, x, &oat[k]);
-        if (k == 0 && status == RS_OK) rs_diag_append(d, ctx.diag[0]); /* the nominal's warnings, once */
-        if (status != RS_OK) report_failure(d, ctx.diag[0], &base, -1, x);
+        rs_diag *sink = k == 0 ? d : rs_diag_alloc(); /* the nominal's warnings, once */
+        if (!sink) status = RS_ERR_NOMEM;
+        if (sink) status = rs_cli_study_point(study, x, &oat[k], sink);
+        if (status != RS_OK && sink != d) rs_diag_append(d, sink);
+        if (sink != d) rs_diag_free(sink);
+        if (status != RS_OK) report_failure(d, &base, -1, x);
     }
     if (status == RS_OK && rank == 0) {
         printf("Tolerance study of %s: %ld samples, seed %llu, %s, %d thread%s x %d process%s\n", a.case_path,
@@ -241,20 +159,16 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     if (status == RS_OK) {
         long first, last;
         rs_study_block(a.samples, rank, ranks, &first, &last);
-        progress_ctx pc = {rank == 0 && (a.progress || isatty(2)), ranks};
-        status = rs_study_run(&plan, first, last, threads, eval_sample, &ctx, show_progress, &pc, y + first, &failed);
+        status = rs_cli_study_samples(study, &plan, first, last, rank == 0 && (a.progress || isatty(2)), ranks, y,
+                                      &failed, d);
         status = rs_study_gather(y, a.samples, status, &failed);
         if (status != RS_OK && failed >= 0) {
-            rs_diag *fd = NULL;
-            for (int t = 0; t < threads; t++)
-                if (ctx.failed[t] == failed) fd = ctx.diag[t];
             rs_study_sample(&plan, failed, x);
-            report_failure(d, fd, &base, failed, x);
+            report_failure(d, &base, failed, x);
         }
     }
     double seconds = omp_get_wtime() - t0;
-    long warned = 0;
-    for (int t = 0; ctx.warned && t < threads; t++) warned += ctx.warned[t];
+    long warned = study ? rs_cli_study_warned(study) : 0;
     rs_study_stats stats;
     double share[RS_TRIP_MAX_TOLERANCES], slope[RS_TRIP_MAX_TOLERANCES], r2 = NAN;
     int have_shares = 0;
@@ -289,12 +203,8 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
             if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
         }
     }
-    for (int t = 0; ctx.diag && t < threads; t++) rs_diag_free(ctx.diag[t]);
-    free(ctx.diag);
-    free(ctx.failed);
-    free(ctx.warned);
+    rs_cli_study_free(study);
     free(y);
-    free(x);
     rs_trip_source_free(&src);
     rs_trip_case_free(&base);
     if (rank != 0) { /* rank 0 speaks for all */
