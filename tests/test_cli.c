@@ -413,7 +413,7 @@ static int has_option(const char *text, const char *opt)
 START_TEST(help_lists_every_option)
 {
     /* the commands with one source file each (export and compare share cmd_ccx.c) */
-    static const char *const names[] = {"verify", "info", "mesh", "curve", "trip", "sweep", "adjust", "bench"};
+    static const char *const names[] = {"verify", "info", "mesh", "curve", "trip", "sweep", "adjust", "bench", "tolerance"};
     const size_t n_names = sizeof names / sizeof names[0];
     char *readme = slurp(rs_test_source_path("README.md"));
     char *block = strstr(readme, "## Commands\n\n```\n");
