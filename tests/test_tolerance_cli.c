@@ -1,0 +1,235 @@
+/* test_tolerance_cli.c: rotspring tolerance against closed forms, across thread counts, and its bad inputs */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rs_test.h"
+
+#define RPM (2.0 * 3.14159265358979323846 / 60.0)
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    size_t got = fread(s, 1, (size_t)n, f);
+    s[got] = '\0';
+    fclose(f);
+    return s;
+}
+
+/* tolerance CASE --samples N [--seed S] --summary DIR/NAME.csv [--csv DIR/NAME_samples.csv] on threads threads. */
+static int run_study(const char *cfg, const char *samples, const char *seed, const char *threads, const char *summary,
+                     const char *csv, char **err)
+{
+    setenv("OMP_NUM_THREADS", threads, 1);
+    const char *args[] = {"tolerance", cfg, "--samples", samples, "--seed", seed, "--summary", summary,
+                          csv ? "--csv" : NULL, csv, NULL};
+    int code = rs_test_run_cli(args, NULL, err);
+    unsetenv("OMP_NUM_THREADS");
+    return code;
+}
+
+/* The exact case (tests/data/tolerance_exact.cfg): static springs, no friction, beta = 0, so the
+ * paper's trip speed is omega_2 = sqrt(c / m), c = k l / r_0.  Its one tolerance: the inner
+ * plunger's mass uniform over m_0 +- a.  Independently of rotspring:
+ *   E[omega]   = sqrt(c) (sqrt(m_0 + a) - sqrt(m_0 - a)) / a,
+ *   E[omega^2] = c ln((m_0 + a) / (m_0 - a)) / (2 a),
+ *   P(omega > hi) = (c/hi^2 - (m_0 - a)) / 2a,  P(omega < lo) = (m_0 + a - c/lo^2) / 2a,
+ *   omega(m_0 -+ a) for the one-at-a-time effects.
+ * The Monte Carlo mean and sigma must lie within 3 standard errors (99.7 %), the exact outside
+ * fraction within the reported 95 % Wilson interval, the effects to the root tolerance. */
+START_TEST(uniform_mass_against_closed_form)
+{
+    const char *dir = rs_test_tmpdir();
+    char sum[512];
+    snprintf(sum, sizeof sum, "%s/s.csv", dir);
+    char *err = NULL;
+    int code = run_study(rs_test_source_path("tests/data/tolerance_exact.cfg"), "10000", "3", "2", sum, NULL, &err);
+    ck_assert_msg(code == 0, "exit %d: %s", code, err);
+    free(err);
+    const double k = 4700, l = 0.006, r0 = 0.00408, m0 = 0.045, a = 0.002, c = k * l / r0;
+    double e1 = sqrt(c) * (sqrt(m0 + a) - sqrt(m0 - a)) / a / RPM;
+    double e2 = c * log((m0 + a) / (m0 - a)) / (2 * a) / (RPM * RPM);
+    double sigma = sqrt(e2 - e1 * e1);
+    double n = rs_test_summary_value(sum, "samples", NULL, 0);
+    ck_assert(n == 10000);
+    double mean = rs_test_summary_value(sum, "mean_rpm", NULL, 0), std = rs_test_summary_value(sum, "std_rpm", NULL, 0);
+    ck_assert_msg(fabs(mean - e1) < 3 * sigma / sqrt(n), "mean %.6f against exact %.6f (sigma %.4f)", mean, e1, sigma);
+    /* standard error of s: sigma sqrt((kurtosis - 1) / n) / 2; a uniform mass gives a near-uniform
+     * speed (kurtosis 1.8): bounded here with kurtosis 2 */
+    ck_assert_msg(fabs(std - sigma) < 3 * sigma * sqrt(1.0 / n) / 2, "std %.6f against exact %.6f", std, sigma);
+    ck_assert_rel(rs_test_summary_value(sum, "nominal_rpm", NULL, 0), sqrt(c / m0) / RPM, 1e-9);
+    ck_assert_rel(rs_test_summary_value(sum, "minus_tol_rpm.inner_plunger.mass", NULL, 0),
+                  (sqrt(c / (m0 - a)) - sqrt(c / m0)) / RPM, 1e-6);
+    ck_assert_rel(rs_test_summary_value(sum, "plus_tol_rpm.inner_plunger.mass", NULL, 0),
+                  (sqrt(c / (m0 + a)) - sqrt(c / m0)) / RPM, 1e-6);
+    double lo = 3700 * RPM, hi = 3800 * RPM;
+    double p_out = (c / (hi * hi) - (m0 - a)) / (2 * a) + (m0 + a - c / (lo * lo)) / (2 * a);
+    double f_lo = rs_test_summary_value(sum, "outside_fraction_ci95_low", NULL, 0),
+           f_hi = rs_test_summary_value(sum, "outside_fraction_ci95_high", NULL, 0);
+    ck_assert_msg(f_lo <= p_out && p_out <= f_hi, "exact outside fraction %.5f not in %.5f .. %.5f", p_out, f_lo, f_hi);
+    /* one tolerance: the regression explains nearly all (omega is nearly linear in m over +-4 %) */
+    ck_assert(rs_test_summary_value(sum, "variance_share.inner_plunger.mass", NULL, 0) > 0.998);
+    /* the median is omega(m_0); its standard error 1 / (2 f sqrt(n)), f ~ 1 / (sigma sqrt 12) for a
+     * near-uniform density */
+    ck_assert(fabs(rs_test_summary_value(sum, "p50_rpm", NULL, 0) - sqrt(c / m0) / RPM) <
+              3 * sqrt(12.0) * sigma / (2 * sqrt(n)));
+}
+END_TEST
+
+/* A normal free length (band +-0.3 mm = 3 sigma): omega = sqrt(k (L_0 - L_i) / (m r_0)).  Its
+ * mean and sigma by Simpson's rule over +-10 sigma of the normal density (independent of
+ * rotspring's generator and quantile); the Monte Carlo within 3 standard errors. */
+START_TEST(normal_free_length_against_quadrature)
+{
+    const char *dir = rs_test_tmpdir();
+    char cfg[512], sum[512], line[1024];
+    snprintf(cfg, sizeof cfg, "%s/free.cfg", dir);
+    snprintf(sum, sizeof sum, "%s/s.csv", dir);
+    FILE *in = fopen(rs_test_source_path("tests/data/tolerance_exact.cfg"), "r"), *out = fopen(cfg, "w");
+    while (fgets(line, sizeof line, in))
+        fputs(strncmp(line, "tolerances", 10) ? line
+                                              : "tolerances = ( { setting = \"springs.[0].free_length\"; "
+                                                "plus_minus = \"0.3 mm\"; distribution = \"normal\"; } );\n",
+              out);
+    fclose(in);
+    fclose(out);
+    char *err = NULL;
+    int code = run_study(cfg, "10000", "11", "2", sum, NULL, &err);
+    ck_assert_msg(code == 0, "exit %d: %s", code, err);
+    free(err);
+    const double k = 4700, li = 0.034, r0 = 0.00408, m = 0.045, L0 = 0.040, s = 0.0001;
+    double m1 = 0, m2 = 0;
+    const int steps = 4000; /* Simpson over [-10, 10] in z */
+    for (int i = 0; i <= steps; i++) {
+        double z = -10 + 20.0 * i / steps, w = (i == 0 || i == steps) ? 1 : (i % 2 ? 4 : 2);
+        double pdf = exp(-0.5 * z * z) / sqrt(2 * 3.14159265358979323846);
+        double om = sqrt(k * (L0 + s * z - li) / (m * r0)) / RPM;
+        m1 += w * pdf * om;
+        m2 += w * pdf * om * om;
+    }
+    m1 *= 20.0 / steps / 3;
+    m2 *= 20.0 / steps / 3;
+    double sigma = sqrt(m2 - m1 * m1), n = 10000;
+    double mean = rs_test_summary_value(sum, "mean_rpm", NULL, 0), std = rs_test_summary_value(sum, "std_rpm", NULL, 0);
+    ck_assert_msg(fabs(mean - m1) < 3 * sigma / sqrt(n), "mean %.6f against %.6f (sigma %.4f)", mean, m1, sigma);
+    ck_assert_msg(fabs(std - sigma) < 3 * sigma / sqrt(2 * n), "std %.6f against %.6f", std, sigma);
+}
+END_TEST
+
+/* The shipped study: its nominal point is `trip --method paper` of cases/trip.cfg (the same
+ * bolt) to rounding; 1 and 2 threads write the same samples byte for byte; another seed
+ * other samples. */
+START_TEST(shipped_study_nominal_and_thread_independence)
+{
+    const char *dir = rs_test_tmpdir();
+    char s1[512], s2[512], s3[512], c1[512], c2[512], c3[512], trip[512];
+    snprintf(s1, sizeof s1, "%s/s1.csv", dir);
+    snprintf(s2, sizeof s2, "%s/s2.csv", dir);
+    snprintf(s3, sizeof s3, "%s/s3.csv", dir);
+    snprintf(c1, sizeof c1, "%s/c1.csv", dir);
+    snprintf(c2, sizeof c2, "%s/c2.csv", dir);
+    snprintf(c3, sizeof c3, "%s/c3.csv", dir);
+    snprintf(trip, sizeof trip, "%s/trip.csv", dir);
+    char cfg[4200];
+    snprintf(cfg, sizeof cfg, "%s", rs_test_source_path("cases/trip_tolerance.cfg"));
+    ck_assert_int_eq(run_study(cfg, "300", "5", "1", s1, c1, NULL), 0);
+    ck_assert_int_eq(run_study(cfg, "300", "5", "2", s2, c2, NULL), 0);
+    ck_assert_int_eq(run_study(cfg, "300", "6", "2", s3, c3, NULL), 0);
+    char *a = slurp(c1), *b = slurp(c2), *c = slurp(c3);
+    ck_assert(a && b && c && strlen(a) > 300 * 20);
+    ck_assert_msg(strcmp(a, b) == 0, "1 and 2 threads wrote different samples");
+    ck_assert(strcmp(a, c) != 0);
+    ck_assert(rs_test_summary_value(s1, "mean_rpm", NULL, 0) == rs_test_summary_value(s2, "mean_rpm", NULL, 0));
+    ck_assert(rs_test_summary_value(s1, "p99865_rpm", NULL, 0) == rs_test_summary_value(s2, "p99865_rpm", NULL, 0));
+    const char *args[] = {"trip", rs_test_source_path("cases/trip.cfg"), "--method", "paper", "--summary", trip, NULL};
+    ck_assert_int_eq(rs_test_run_cli(args, NULL, NULL), 0);
+    ck_assert_rel(rs_test_summary_value(s1, "nominal_rpm", NULL, 0), rs_test_summary_value(trip, "paper_trip_rpm", NULL, 0),
+                  1e-13);
+    int cols, rows;
+    char why[512], header[16][256];
+    ck_assert_msg(rs_test_csv_check(c1, 0, header, 16, &cols, &rows, why, sizeof why) == 0, "%s", why);
+    ck_assert_int_eq(rows, 300);
+    ck_assert_int_eq(cols, 12); /* sample, 10 tolerances, trip_rpm */
+    ck_assert_str_eq(header[1], "springs.[0].wire_diameter [mm]");
+    free(a);
+    free(b);
+    free(c);
+}
+END_TEST
+
+/* Bad tolerance entries are case errors (FILE:LINE: error: SETTING: what) for tolerance too,
+ * exit 1, nothing written; and the usage errors. */
+START_TEST(bad_tolerances_and_usage)
+{
+    rs_bad_case *bad;
+    int n = rs_test_bad_cases("bad_trip_tol_", NULL, &bad);
+    for (int i = 0; i < n; i++) {
+        const char *out = rs_test_tmpdir();
+        char sum[512];
+        snprintf(sum, sizeof sum, "%s/s.csv", out);
+        const char *args[] = {"tolerance", bad[i].path, "--summary", sum, NULL};
+        char *err = NULL;
+        ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 1);
+        const char *hit = err ? strstr(err, bad[i].message) : NULL;
+        ck_assert_msg(hit && (hit == err || hit[-1] == '\n'), "%s:\n  got  %s\n  want %s", bad[i].path, err,
+                      bad[i].message);
+        ck_assert_int_eq(rs_test_dir_entries(out), 0);
+        free(err);
+    }
+    free(bad);
+    ck_assert_int_ge(n, 9);
+    char trip[4200], tol[4200]; /* rs_test_source_path's buffer is static */
+    snprintf(trip, sizeof trip, "%s", rs_test_source_path("cases/trip.cfg"));
+    snprintf(tol, sizeof tol, "%s", rs_test_source_path("cases/trip_tolerance.cfg"));
+    char *err = NULL;
+    const char *none[] = {"tolerance", trip, NULL};
+    ck_assert_int_eq(rs_test_run_cli(none, NULL, &err), 1);
+    ck_assert_ptr_nonnull(strstr(err, "tolerances: the case has no tolerances"));
+    free(err);
+    const char *few[] = {"tolerance", tol, "--samples", "5", NULL};
+    ck_assert_int_eq(rs_test_run_cli(few, NULL, NULL), 2);
+    const char *both[] = {"tolerance", tol, "--method", "both", NULL};
+    ck_assert_int_eq(rs_test_run_cli(both, NULL, NULL), 2);
+    const char *seed[] = {"tolerance", tol, "--seed", "-1", NULL};
+    ck_assert_int_eq(rs_test_run_cli(seed, NULL, NULL), 2);
+}
+END_TEST
+
+/* --plot draws the histogram and tornado and keeps its .gp and .dat (gnuplot is a build requirement). */
+START_TEST(plot_keeps_script_and_data)
+{
+    const char *dir = rs_test_tmpdir();
+    char png[512], gp[512], dat[512];
+    snprintf(png, sizeof png, "%s/study.png", dir);
+    snprintf(gp, sizeof gp, "%s/study.gp", dir);
+    snprintf(dat, sizeof dat, "%s/study.dat", dir);
+    const char *args[] = {"tolerance", rs_test_source_path("cases/trip_tolerance.cfg"), "--samples", "100", "--plot",
+                          png, NULL};
+    char *err = NULL;
+    int code = rs_test_run_cli(args, NULL, &err);
+    ck_assert_msg(code == 0, "exit %d: %s", code, err);
+    free(err);
+    ck_assert(rs_test_exists(png) && rs_test_exists(gp) && rs_test_exists(dat));
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("tolerance_cli");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 300);
+    tcase_add_test(tc, uniform_mass_against_closed_form);
+    tcase_add_test(tc, normal_free_length_against_quadrature);
+    tcase_add_test(tc, shipped_study_nominal_and_thread_independence);
+    tcase_add_test(tc, bad_tolerances_and_usage);
+    tcase_add_test(tc, plot_keeps_script_and_data);
+    suite_add_tcase(s, tc);
+    return rs_test_main(s);
+}
