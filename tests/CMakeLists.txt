@@ -14,6 +14,8 @@ foreach(file ${suites})
 endforeach()
 # the CalculiX cross-check exits 77 (reported as skipped, not passed) without ccx on PATH
 set_tests_properties(test_ccx PROPERTIES SKIP_RETURN_CODE 77)
+# likewise the MPI check without mpirun, or with a rotspring built without MPI
+set_tests_properties(test_tolerance_mpi PROPERTIES SKIP_RETURN_CODE 77)
 
 # libFuzzer harnesses (cmake -DRS_FUZZ=ON with CC=clang); run as in docs/reliability.md
 if(RS_FUZZ)

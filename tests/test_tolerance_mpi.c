@@ -1,0 +1,90 @@
+/* test_tolerance_mpi.c: `mpirun -np 2 rotspring tolerance` gives the single-process samples (skipped, exit 77, without mpirun or MPI) */
+/* SPDX-License-Identifier: MIT */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rs_test.h"
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    size_t got = fread(s, 1, (size_t)n, f);
+    s[got] = '\0';
+    fclose(f);
+    return s;
+}
+
+/* mpirun -np 2 --oversubscribe rotspring tolerance CASE --samples N --csv CSV, stdout to OUT; its exit status. */
+static int mpirun_study(const char *samples, const char *csv, const char *out)
+{
+    char cmd[20000];
+    snprintf(cmd, sizeof cmd,
+             "mpirun -np 2 --oversubscribe '%s' tolerance '%s' --samples %s --seed 4 --csv '%s' > '%s' 2>&1",
+             getenv("RS_BINARY"), rs_test_source_path("cases/trip_tolerance.cfg"), samples, csv, out);
+    int code = system(cmd);
+    return WIFEXITED(code) ? WEXITSTATUS(code) : -1;
+}
+
+/* 2 ranks (each its block of samples, gathered on rank 0) against 1 process: the same CSV
+ * byte for byte and the same report numbers; rank 0 alone prints. */
+START_TEST(two_ranks_equal_one_process)
+{
+    const char *dir = rs_test_tmpdir();
+    char mpi_csv[512], one_csv[512], out[512];
+    snprintf(mpi_csv, sizeof mpi_csv, "%s/mpi.csv", dir);
+    snprintf(one_csv, sizeof one_csv, "%s/one.csv", dir);
+    snprintf(out, sizeof out, "%s/out.txt", dir);
+    ck_assert_int_eq(mpirun_study("500", mpi_csv, out), 0);
+    char *report = slurp(out);
+    ck_assert_ptr_nonnull(strstr(report, "1 thread x 2 processes"));
+    char *first = strstr(report, "Tolerance study of");
+    ck_assert_msg(first && !strstr(first + 1, "Tolerance study of"), "more than one rank printed the report");
+    const char *args[] = {"tolerance", rs_test_source_path("cases/trip_tolerance.cfg"), "--samples", "500", "--seed",
+                          "4", "--csv", one_csv, NULL};
+    ck_assert_int_eq(rs_test_run_cli(args, NULL, NULL), 0);
+    char *a = slurp(mpi_csv), *b = slurp(one_csv);
+    ck_assert(a && b && strlen(a) > 500 * 20);
+    ck_assert_msg(strcmp(a, b) == 0, "2 ranks wrote other samples than 1 process");
+    free(a);
+    free(b);
+    free(report);
+}
+END_TEST
+
+int main(void)
+{
+    if (system("command -v mpirun > /dev/null 2>&1") != 0) {
+        printf("test_tolerance_mpi: skipped: no mpirun on PATH (apt-get install openmpi-bin)\n");
+        return 77;
+    }
+    /* OpenMPI refuses root without these; the CI container runs as root */
+    setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    char probe_csv[512], probe_out[512];
+    const char *dir = rs_test_tmpdir();
+    snprintf(probe_csv, sizeof probe_csv, "%s/probe.csv", dir);
+    snprintf(probe_out, sizeof probe_out, "%s/probe.txt", dir);
+    int code = mpirun_study("10", probe_csv, probe_out);
+    char *probe = slurp(probe_out);
+    int split = code == 0 && probe && strstr(probe, "x 2 processes");
+    free(probe);
+    if (!split) {
+        printf("test_tolerance_mpi: skipped: rotspring was built without MPI (or mpirun cannot start 2 ranks "
+               "here: exit %d)\n", code);
+        return 77;
+    }
+    Suite *s = suite_create("tolerance_mpi");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 300);
+    tcase_add_test(tc, two_ranks_equal_one_process);
+    suite_add_tcase(s, tc);
+    return rs_test_main(s);
+}
