@@ -122,7 +122,7 @@ target_link_libraries(rotspring_core INTERFACE rs_study rs_export rs_output rs_c
 file(GLOB cli_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.c")
 add_executable(rotspring ${cli_src})
 target_link_libraries(rotspring PRIVATE rotspring_core)
-target_compile_definitions(rotspring PRIVATE RS_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(rotspring PRIVATE RS_VERSION="${PROJECT_VERSION}" RS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # ---- tests --------------------------------------------------------------------
 list(APPEND CMAKE_CTEST_ARGUMENTS "--output-on-failure")

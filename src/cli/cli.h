@@ -44,6 +44,9 @@ int rs_cli_modes_critical(FILE *f, const rs_model *m, const rs_spring *s, double
 
 /* The modes section of `rotspring bench` (bench_modes.c); quick: fewer repeats. */
 int rs_cli_bench_modes(int quick, rs_diag *d);
+/* The tolerance-study section (bench_study.c): 10,000 samples of cases/trip_tolerance.cfg by the
+ * paper's method (direct and fast path, 1 and 2 threads) and the dynamic one; quick: fewer. */
+int rs_cli_bench_study(int quick, rs_diag *d);
 
 /* ---- a command's spring (case_select.c) ---- */
 struct rs_case;

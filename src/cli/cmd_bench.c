@@ -287,6 +287,8 @@ int rs_cmd_bench(int argc, char **argv, rs_diag *d)
     }
     int modes_status = rs_cli_bench_modes(quick, d); /* the modes section (bench_modes.c) */
     if (modes_status != RS_OK) return modes_status;
+    int study_status = rs_cli_bench_study(quick, d); /* the tolerance-study section (bench_study.c) */
+    if (study_status != RS_OK) return study_status;
     printf("\n%9s %9s %11s %11s %9s %9s %9s %9s %10s %10s %9s %9s %9s %7s\n", "dofs", "free", "nnz(A)", "nnz(L)",
            "assemble", "analyze", "factor", "solve10", "CHOLMOD", "max RSS", "us/dof", "bare f", "bare s10", "ratio");
     printf("%9s %9s %11s %11s %9s %9s %9s %9s %10s %10s %9s %9s %9s %7s\n", "", "", "", "", "[s]", "[s]", "[s]", "[s]",
