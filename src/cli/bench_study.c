@@ -93,7 +93,7 @@ int rs_cli_bench_study(int quick, rs_diag *d)
         char scaling[64] = "";
         if (runs[k].threads == 2 && single[dyn] > 0) snprintf(scaling, sizeof scaling, ", %.2fx the 1-thread rate", single[dyn] / wall);
         printf("tolerance study, %ld samples, %-48s %d thread%s: %7.3f s wall (%.3f s CPU), %6.0f samples/s%s%s\n", n,
-               runs[k].what, runs[k].threads, runs[k].threads == 1 ? ": " : "s:", wall, cpu, (double)n / wall, scaling,
+               runs[k].what, runs[k].threads, runs[k].threads == 1 ? " " : "s", wall, cpu, (double)n / wall, scaling,
                same ? "" : "  MISMATCH: other trip speeds than the run before");
         fflush(stdout);
         if (!same) status = RS_ERR_NUMERIC;
