@@ -19,6 +19,10 @@ $R curve cases/trip.cfg --spring outer --model helix -o cases/curves/outer_helix
 $R verify cases/inner.cfg --model helix --plot docs/figures/inner_helix.png > /dev/null
 $R verify cases/outer.cfg --model helix --plot docs/figures/outer_helix.png > /dev/null
 
+# 3b. the tolerance study of docs/studies.md and README (10,000 samples, seed 1)
+$R tolerance cases/trip_tolerance.cfg --samples 10000 --plot docs/figures/tolerance_study.png | grep -E "Nominal|mean|standard|outside|R\^2"
+$R tolerance cases/trip_tolerance.cfg --samples 10000 --method dynamic | grep -E "Nominal|mean|standard|outside|R\^2"
+
 # 4. the end-form figure of docs/helix.md 1: the first 1.5 coils of the inner spring per form
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

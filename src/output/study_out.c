@@ -229,7 +229,7 @@ int rs_study_plot(const char *path, const rs_study_report *r, rs_diag *d)
         fprintf(f, "set object 1 rect from %.10g, graph 0 to %.10g, graph 1 fc rgb '#d8f0d8' fs solid 0.5 behind\n"
                    "set label 1 'acceptance band' at %.10g, graph 0.95 left offset 0.5,0 tc rgb '#2ca02c'\n",
                 rpm(tc->acceptance[0]), rpm(tc->acceptance[1]), rpm(tc->acceptance[0]));
-    fprintf(f, "set arrow 1 from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 2 lc rgb '#d62728'\n", r->nominal_rpm,
+    fprintf(f, "set arrow 1 from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 2 lc rgb '#d62728' front\n", r->nominal_rpm,
             r->nominal_rpm);
     fprintf(f, "plot data index 0 using 1:2:(%.10g) with boxes lc rgb '#1f77b4' title 'samples', "
                "NaN with lines dt 2 lw 2 lc rgb '#d62728' title 'nominal %.2f rpm'\n",
