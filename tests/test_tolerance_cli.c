@@ -202,6 +202,75 @@ START_TEST(bad_tolerances_and_usage)
 }
 END_TEST
 
+/* The k-th comma-separated field of line (0-based) as a number. */
+static double field(const char *line, int k)
+{
+    for (int i = 0; i < k && line; i++) line = strchr(line, ',') ? strchr(line, ',') + 1 : NULL;
+    return line ? strtod(line, NULL) : NAN;
+}
+
+/* spring_model = "curves:..." with spring tolerances: each sample is its closed form times the
+ * nominal curves' FE / closed-form ratio.  With curve tables of the 64-element bar, which agrees
+ * with the closed form to about 1e-6, every sample's trip speed must equal the closed-form
+ * study's to 1e-5 relative (were the samples' springs lost on the way, they would all sit at
+ * the nominal speed, 1 % off); and the nominal point equals `trip` of the curves case. */
+START_TEST(curves_case_by_the_ratio)
+{
+    char dir[4200], cfg[4400], fe_csv[4400], cf_csv[4400], tab[4400], trip[4400], line[2048];
+    snprintf(dir, sizeof dir, "%s", rs_test_tmpdir());
+    char src_trip[4200], src_tol[4200];
+    snprintf(src_trip, sizeof src_trip, "%s", rs_test_source_path("cases/trip.cfg"));
+    snprintf(src_tol, sizeof src_tol, "%s", rs_test_source_path("cases/trip_tolerance.cfg"));
+    const char *springs[] = {"inner", "outer"};
+    for (int i = 0; i < 2; i++) {
+        snprintf(tab, sizeof tab, "%s/%s_bar.csv", dir, springs[i]);
+        const char *args[] = {"curve", src_trip, "--spring", springs[i], "--model", "bar", "-o", tab, NULL};
+        ck_assert_int_eq(rs_test_run_cli(args, NULL, NULL), 0);
+    }
+    snprintf(cfg, sizeof cfg, "%s/bar.cfg", dir);
+    FILE *in = fopen(src_tol, "r"), *out = fopen(cfg, "w");
+    while (fgets(line, sizeof line, in))
+        fputs(strncmp(line, "spring_model", 12) ? line : "spring_model = \"curves:inner_bar.csv,outer_bar.csv\";\n", out);
+    fclose(in);
+    fclose(out);
+    snprintf(fe_csv, sizeof fe_csv, "%s/fe.csv", dir);
+    snprintf(cf_csv, sizeof cf_csv, "%s/cf.csv", dir);
+    snprintf(trip, sizeof trip, "%s/trip.csv", dir);
+    char s1[4400], s2[4400];
+    snprintf(s1, sizeof s1, "%s/s1.csv", dir);
+    snprintf(s2, sizeof s2, "%s/s2.csv", dir);
+    char *err = NULL, *report = NULL;
+    setenv("OMP_NUM_THREADS", "2", 1);
+    const char *a1[] = {"tolerance", cfg, "--samples", "100", "--csv", fe_csv, "--summary", s1, NULL};
+    int code = rs_test_run_cli(a1, &report, &err);
+    unsetenv("OMP_NUM_THREADS");
+    ck_assert_msg(code == 0, "exit %d: %s", code, err);
+    ck_assert_ptr_nonnull(strstr(report, "FE / closed-form ratio"));
+    ck_assert_int_eq(run_study(src_tol, "100", "1", "2", s2, cf_csv, NULL), 0);
+    FILE *fa = fopen(fe_csv, "r"), *fb = fopen(cf_csv, "r");
+    char la[4096], lb[4096];
+    int rows = 0;
+    ck_assert(fgets(la, sizeof la, fa) && fgets(lb, sizeof lb, fb)); /* headers */
+    double spread = 0;
+    while (fgets(la, sizeof la, fa) && fgets(lb, sizeof lb, fb)) {
+        double ya = field(la, 11), yb = field(lb, 11);
+        ck_assert_rel(ya, yb, 1e-5);
+        spread = fmax(spread, fabs(yb - rs_test_summary_value(s2, "nominal_rpm", NULL, 0)));
+        rows++;
+    }
+    fclose(fa);
+    fclose(fb);
+    ck_assert_int_eq(rows, 100);
+    ck_assert(spread > 30); /* the samples do scatter */
+    const char *a2[] = {"trip", cfg, "--method", "paper", "--summary", trip, NULL};
+    ck_assert_int_eq(rs_test_run_cli(a2, NULL, NULL), 0);
+    ck_assert_rel(rs_test_summary_value(s1, "nominal_rpm", NULL, 0), rs_test_summary_value(trip, "paper_trip_rpm", NULL, 0),
+                  1e-12);
+    free(err);
+    free(report);
+}
+END_TEST
+
 /* --plot draws the histogram and tornado and keeps its .gp and .dat (gnuplot is a build requirement). */
 START_TEST(plot_keeps_script_and_data)
 {
@@ -230,6 +299,7 @@ int main(void)
     tcase_add_test(tc, shipped_study_nominal_and_thread_independence);
     tcase_add_test(tc, bad_tolerances_and_usage);
     tcase_add_test(tc, plot_keeps_script_and_data);
+    tcase_add_test(tc, curves_case_by_the_ratio);
     suite_add_tcase(s, tc);
     return rs_test_main(s);
 }

@@ -133,6 +133,9 @@ int rs_cli_study_point(rs_cli_study *s, const double *x, double *y_rpm, rs_diag 
  * on stderr when progress is set; the lowest failing sample's messages into d. */
 int rs_cli_study_samples(rs_cli_study *s, const rs_study_plan *plan, long first, long last, int progress, int ranks,
                          double *y, long *failed, rs_diag *d);
+/* 1 when the case's springs are FE curves and tolerances vary a spring: each sample then uses
+ * its closed form times the nominal curves' FE / closed-form ratio (docs/studies.md 2). */
+int rs_cli_study_uses_ratio(const rs_cli_study *s);
 /* Samples that gave warnings so far. */
 long rs_cli_study_warned(const rs_cli_study *s);
 

@@ -101,15 +101,6 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         rs_trip_case_free(&base);
         return RS_ERR_INPUT;
     }
-    for (int j = 0; j < nt && base.spring_model == RS_SPRINGS_CURVES; j++)
-        if (!strncmp(base.tolerances[j].setting, "springs.", 8)) {
-            rs_diag_error(d, a.case_path, base.tolerances[j].line, "tolerances",
-                          "%s varies a spring, but spring_model = \"curves:...\" holds the nominal springs' FE "
-                          "curves: not supported yet (use spring_model = \"closed_form\"; docs/studies.md 6)",
-                          base.tolerances[j].setting);
-            rs_trip_case_free(&base);
-            return RS_ERR_INPUT;
-        }
     rs_cli_io io;
     memset(&io, 0, sizeof io);
     rs_cli_io_trip_inputs(&io, &base);
@@ -147,6 +138,9 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         if (sink != d) rs_diag_free(sink);
         if (status != RS_OK) report_failure(d, &base, -1, x);
     }
+    if (status == RS_OK && rank == 0 && rs_cli_study_uses_ratio(study))
+        printf("Springs: the case's FE curves are for the nominal springs; each sample uses its closed form\n"
+               "times the nominal curves' FE / closed-form ratio at the same seats and speed\n");
     if (status == RS_OK && rank == 0) {
         printf("Tolerance study of %s: %ld samples, seed %llu, %s, %d thread%s x %d process%s\n", a.case_path,
                a.samples, (unsigned long long)a.seed,

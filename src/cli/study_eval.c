@@ -8,10 +8,45 @@
 
 #include "cli.h"
 
+/* spring_model = "curves:..." with spring tolerances (docs/studies.md 2): each sample's closed
+ * form times the nominal springs' FE / closed-form ratio at the same seats and speed. */
+typedef struct ratio_law {
+    rs_spring_law curve;     /* the nominal spring's FE curve (borrowed from the study) */
+    const rs_spring *nominal; /* the nominal spring's closed form (operating conditions) */
+    const rs_spring *sample;  /* this sample's spring */
+} ratio_law;
+
+/* fe x sample / nominal; where the nominal closed-form force is near zero (a seat about
+ * to lift) the ratio is undefined, and the difference is carried instead. */
+static double corrected(double fe, double nominal, double sample, double scale)
+{
+    return fabs(nominal) > 1e-6 * scale ? fe * sample / nominal : fe + (sample - nominal);
+}
+
+static int ratio_forces(const void *vctx, double z_in, double z_out, double omega, double *c_in, double *c_out)
+{
+    const ratio_law *r = vctx;
+    double fe_in, fe_out, n_in, n_out, s_in, s_out;
+    int st = r->curve.forces(r->curve.ctx, z_in, z_out, omega, &fe_in, &fe_out);
+    if (st != RS_OK && st != RS_LIFTOFF) return st;
+    st = rs_trip_closed_form_forces(r->nominal, z_in, z_out, omega, &n_in, &n_out);
+    if (st != RS_OK && st != RS_LIFTOFF) return st;
+    st = rs_trip_closed_form_forces(r->sample, z_in, z_out, omega, &s_in, &s_out);
+    if (st != RS_OK && st != RS_LIFTOFF) return st;
+    double scale = r->nominal->rate * r->nominal->free_length; /* k L_0: a force the spring can give */
+    *c_in = corrected(fe_in, n_in, s_in, scale);
+    *c_out = corrected(fe_out, n_out, s_out, scale);
+    return *c_in < 0 || *c_out < 0 ? RS_LIFTOFF : RS_OK;
+}
+
 struct rs_cli_study {
     const rs_trip_source *src;
     const rs_trip_case *base; /* the tolerances */
     int method, threads, reparse;
+    int ratio;                /* 1: curves case with spring tolerances, by the ratio laws */
+    rs_trip_case *nominal;    /* with ratio: the nominal case, its curve laws set */
+    rs_cli_laws nominal_laws; /* its curve tables and operating springs */
+    ratio_law *laws;          /* with ratio: per thread, inner and outer */
     rs_trip_parsed **parsed;  /* per thread: the case parsed once (NULL with reparse) */
     rs_diag **diag;           /* per thread: the messages of its latest sample */
     long *failed;             /* per thread: its failing sample (-1: none) */
@@ -33,6 +68,18 @@ rs_cli_study *rs_cli_study_new(const rs_trip_case *base, const rs_trip_source *s
     s->failed = calloc((size_t)s->threads, sizeof *s->failed);
     s->warned = calloc((size_t)s->threads, sizeof *s->warned);
     int ok = s->parsed && s->diag && s->failed && s->warned;
+    for (int j = 0; j < base->n_tolerances && base->spring_model == RS_SPRINGS_CURVES; j++)
+        s->ratio |= !strncmp(base->tolerances[j].setting, "springs.", 8);
+    if (ok && s->ratio) {
+        /* the nominal curve laws once: a copy of base (its arrays borrowed, never freed here) */
+        s->nominal = malloc(sizeof *s->nominal);
+        s->laws = calloc((size_t)s->threads * 2, sizeof *s->laws);
+        ok = s->nominal && s->laws;
+        if (ok) {
+            *s->nominal = *base;
+            ok = rs_cli_trip_laws(s->nominal, &s->nominal_laws, d) == RS_OK;
+        }
+    }
     for (int t = 0; ok && t < s->threads; t++) {
         s->failed[t] = -1;
         s->diag[t] = rs_diag_alloc();
@@ -53,6 +100,9 @@ void rs_cli_study_free(rs_cli_study *s)
         if (s->parsed) rs_trip_parsed_free(s->parsed[t]);
         if (s->diag) rs_diag_free(s->diag[t]);
     }
+    if (s->nominal) rs_cli_laws_free(&s->nominal_laws);
+    free(s->nominal);
+    free(s->laws);
     free(s->parsed);
     free(s->diag);
     free(s->failed);
@@ -97,7 +147,17 @@ static int eval_sample(void *vctx, int thread, long i, const double *x, double *
     if (status == RS_OK) {
         rs_cli_laws laws;
         memset(&laws, 0, sizeof laws);
+        if (c->ratio) tc.spring_model = RS_SPRINGS_CLOSED_FORM; /* the sample's closed forms, corrected below */
         status = rs_cli_trip_laws(&tc, &laws, d);
+        if (status == RS_OK && c->ratio) {
+            const rs_trip_params *np = &c->nominal->params;
+            ratio_law *rl = &c->laws[2 * thread];
+            rl[0] = (ratio_law){np->spring_2, &c->nominal_laws.operating[0], &laws.operating[0]};
+            rl[1] = (ratio_law){np->spring_1, &c->nominal_laws.operating[1], &laws.operating[1]};
+            tc.params.spring_2 = (rs_spring_law){ratio_forces, &rl[0], np->spring_2.omega_c, np->spring_2.limit};
+            tc.params.spring_1 = (rs_spring_law){ratio_forces, &rl[1], np->spring_1.omega_c, np->spring_1.limit};
+            tc.params.omega_end = np->omega_end; /* the tables' top speed */
+        }
         rs_trip_static st;
         rs_trip_estimate e;
         rs_trip_result r;
@@ -120,6 +180,8 @@ static int eval_sample(void *vctx, int thread, long i, const double *x, double *
     if (d->n_warnings) c->warned[thread]++;
     return RS_OK;
 }
+
+int rs_cli_study_uses_ratio(const rs_cli_study *s) { return s->ratio; }
 
 int rs_cli_study_point(rs_cli_study *s, const double *x, double *y_rpm, rs_diag *d)
 {
