@@ -138,6 +138,7 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         if (sink != d) rs_diag_free(sink);
         if (status != RS_OK) report_failure(d, &base, -1, x);
     }
+    if (status == RS_OK && rank == 0) rs_trip_case_echo(stderr, &base); /* the echo is a diagnostic (README) */
     if (status == RS_OK && rank == 0 && rs_cli_study_uses_ratio(study))
         printf("Springs: the case's FE curves are for the nominal springs; each sample uses its closed form\n"
                "times the nominal curves' FE / closed-form ratio at the same seats and speed\n");
