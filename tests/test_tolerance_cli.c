@@ -148,6 +148,18 @@ START_TEST(shipped_study_nominal_and_thread_independence)
     ck_assert(strcmp(a, c) != 0);
     ck_assert(rs_test_summary_value(s1, "mean_rpm", NULL, 0) == rs_test_summary_value(s2, "mean_rpm", NULL, 0));
     ck_assert(rs_test_summary_value(s1, "p99865_rpm", NULL, 0) == rs_test_summary_value(s2, "p99865_rpm", NULL, 0));
+    /* the sequences add up to the samples, the same for any thread count */
+    static const char *const seqs[] = {"none", "inner_first_then_both", "both_at_once", "outer_lifts_during_inner_travel",
+                                       "inner_first_impact_assisted", "outer_reseated"};
+    double total = 0;
+    for (int k = 0; k < 6; k++) {
+        char key[96];
+        snprintf(key, sizeof key, "sequence_samples.%s", seqs[k]);
+        double v = rs_test_summary_value(s1, key, NULL, 0);
+        ck_assert_msg(v >= 0 && v == rs_test_summary_value(s2, key, NULL, 0), "%s", key);
+        total += v;
+    }
+    ck_assert(total == 300);
     const char *args[] = {"trip", rs_test_source_path("cases/trip.cfg"), "--method", "paper", "--summary", trip, NULL};
     ck_assert_int_eq(rs_test_run_cli(args, NULL, NULL), 0);
     ck_assert_rel(rs_test_summary_value(s1, "nominal_rpm", NULL, 0), rs_test_summary_value(trip, "paper_trip_rpm", NULL, 0),

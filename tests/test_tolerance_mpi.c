@@ -49,7 +49,14 @@ START_TEST(two_ranks_equal_one_process)
     ck_assert_msg(first && !strstr(first + 1, "Tolerance study of"), "more than one rank printed the report");
     const char *args[] = {"tolerance", rs_test_source_path("cases/trip_tolerance.cfg"), "--samples", "500", "--seed",
                           "4", "--csv", one_csv, NULL};
-    ck_assert_int_eq(rs_test_run_cli(args, NULL, NULL), 0);
+    char *one_report = NULL;
+    ck_assert_int_eq(rs_test_run_cli(args, &one_report, NULL), 0);
+    /* the sequence counts, gathered like the trip speeds */
+    char *s1 = strstr(report, "How the samples trip"), *s2 = strstr(one_report, "How the samples trip");
+    ck_assert(s1 && s2);
+    ck_assert_int_eq(strcspn(s1, "\n"), strcspn(s2, "\n"));
+    ck_assert(strncmp(s1, s2, strcspn(s1, "\n")) == 0);
+    free(one_report);
     char *a = slurp(mpi_csv), *b = slurp(one_csv);
     ck_assert(a && b && strlen(a) > 500 * 20);
     ck_assert_msg(strcmp(a, b) == 0, "2 ranks wrote other samples than 1 process");

@@ -42,7 +42,7 @@ static int time_samples(const rs_trip_case *base, const rs_trip_source *src, con
     int status = s && y ? RS_OK : RS_ERR_NOMEM;
     long failed;
     double t0 = now(), c0 = cpu_now();
-    if (status == RS_OK) status = rs_cli_study_samples(s, plan, 0, plan->n_samples, 0, 1, y, &failed, d);
+    if (status == RS_OK) status = rs_cli_study_samples(s, plan, 0, plan->n_samples, 0, 1, y, NULL, &failed, d);
     *wall = now() - t0;
     *cpu = cpu_now() - c0;
     *sum = 0;

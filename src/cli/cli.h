@@ -129,10 +129,12 @@ void rs_cli_study_free(rs_cli_study *s);
 /* One point x (SI, per tolerance) on thread 0: its trip speed [rpm] (NAN: no trip),
  * its messages appended to d.  RS_OK or the failure. */
 int rs_cli_study_point(rs_cli_study *s, const double *x, double *y_rpm, rs_diag *d);
-/* Samples [first, last) of plan into y[first..last) (rs_study_run); progress
- * on stderr when progress is set; the lowest failing sample's messages into d. */
+/* Samples [first, last) of plan into y[first..last) (rs_study_run) and, when sequence is not
+ * NULL, the rs_trip_sequence each followed into sequence[first..last) (the simulation's, or for
+ * the paper's method the static one); progress on stderr when progress is set; the lowest
+ * failing sample's messages into d. */
 int rs_cli_study_samples(rs_cli_study *s, const rs_study_plan *plan, long first, long last, int progress, int ranks,
-                         double *y, long *failed, rs_diag *d);
+                         double *y, double *sequence, long *failed, rs_diag *d);
 /* 1 when the case's springs are FE curves and tolerances vary a spring: each sample then uses
  * its closed form times the nominal curves' FE / closed-form ratio (docs/studies.md 2). */
 int rs_cli_study_uses_ratio(const rs_cli_study *s);

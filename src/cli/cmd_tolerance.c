@@ -125,8 +125,9 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     rs_study_plan plan = {nt, inputs, a.samples, a.seed};
     rs_cli_study *study = status == RS_OK ? rs_cli_study_new(&base, &src, a.method, threads, 0, d) : NULL;
     double *y = malloc((size_t)a.samples * sizeof *y), x[RS_TRIP_MAX_TOLERANCES];
+    double *seq = malloc((size_t)a.samples * sizeof *seq);
     double oat[2 * RS_TRIP_MAX_TOLERANCES + 1];
-    if (status == RS_OK && (!study || !y)) status = RS_ERR_NOMEM;
+    if (status == RS_OK && (!study || !y || !seq)) status = RS_ERR_NOMEM;
     /* the nominal point, then each tolerance at -tol and +tol, the others nominal */
     for (int k = 0; status == RS_OK && k < 2 * nt + 1; k++) {
         for (int j = 0; j < nt; j++) x[j] = inputs[j].nominal;
@@ -154,9 +155,12 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     if (status == RS_OK) {
         long first, last;
         rs_study_block(a.samples, rank, ranks, &first, &last);
+        for (long i = first; i < last; i++) seq[i] = RS_SEQ_NONE;
         status = rs_cli_study_samples(study, &plan, first, last, rank == 0 && (a.progress || isatty(2)), ranks, y,
-                                      &failed, d);
+                                      seq, &failed, d);
         status = rs_study_gather(y, a.samples, status, &failed);
+        long none = -1;
+        if (status == RS_OK) status = rs_study_gather(seq, a.samples, RS_OK, &none);
         if (status != RS_OK && failed >= 0) {
             rs_study_sample(&plan, failed, x);
             report_failure(d, &base, failed, x);
@@ -183,7 +187,11 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     if (status == RS_OK && rank == 0) {
         rs_study_report rep = {&base, a.method == RS_METHOD_PAPER ? "paper" : "dynamic", &plan, a.seed, threads, ranks,
                                seconds, oat[0], oat, &stats, have_shares ? share : NULL, have_shares ? slope : NULL,
-                               r2, y, warned};
+                               r2, y, warned, {0}};
+        for (long i = 0; i < a.samples; i++) {
+            int k = (int)seq[i];
+            if (k >= 0 && k < RS_STUDY_SEQUENCES) rep.sequence_count[k]++;
+        }
         rs_study_print(stdout, &rep);
         if (status == RS_OK && a.csv) {
             status = rs_study_write_csv(a.csv, &rep, d);
@@ -200,6 +208,7 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     }
     rs_cli_study_free(study);
     free(y);
+    free(seq);
     rs_trip_source_free(&src);
     rs_trip_case_free(&base);
     if (rank != 0) { /* rank 0 speaks for all */

@@ -47,6 +47,7 @@ struct rs_cli_study {
     rs_trip_case *nominal;    /* with ratio: the nominal case, its curve laws set */
     rs_cli_laws nominal_laws; /* its curve tables and operating springs */
     ratio_law *laws;          /* with ratio: per thread, inner and outer */
+    double *sequence;         /* per sample (absolute index), the rs_trip_sequence it followed; may be NULL */
     rs_trip_parsed **parsed;  /* per thread: the case parsed once (NULL with reparse) */
     rs_diag **diag;           /* per thread: the messages of its latest sample */
     long *failed;             /* per thread: its failing sample (-1: none) */
@@ -169,6 +170,8 @@ static int eval_sample(void *vctx, int thread, long i, const double *x, double *
         if (status == RS_OK) {
             if (c->method == RS_METHOD_PAPER && e.status == RS_OK) *y = e.omega_trip / RS_RPM;
             if (c->method == RS_METHOD_DYNAMIC && r.status == RS_OK) *y = r.omega_trip / RS_RPM;
+            /* the simulation's sequence as played out; for the paper, the static one */
+            if (c->sequence && i >= 0) c->sequence[i] = c->method == RS_METHOD_DYNAMIC ? r.sequence : st.sequence;
         }
         rs_cli_laws_free(&laws);
         rs_trip_case_free(&tc);
@@ -206,13 +209,15 @@ static void show_progress(void *vctx, long done, long total, double seconds)
 }
 
 int rs_cli_study_samples(rs_cli_study *s, const rs_study_plan *plan, long first, long last, int progress, int ranks,
-                         double *y, long *failed, rs_diag *d)
+                         double *y, double *sequence, long *failed, rs_diag *d)
 {
     progress_ctx pc = {progress, ranks};
+    s->sequence = sequence;
     int status = rs_study_run(plan, first, last, s->threads, eval_sample, s, show_progress, &pc, y + first, failed);
     /* this rank's failing sample's messages (the lowest one that failed) */
     if (status != RS_OK && *failed >= 0)
         for (int t = 0; t < s->threads; t++)
             if (s->failed[t] == *failed) rs_diag_append(d, s->diag[t]);
+    s->sequence = NULL;
     return status;
 }

@@ -161,6 +161,8 @@ typedef struct rs_study_report {
     double r2;
     const double *y_rpm;         /* per sample, NAN: no trip */
     long warned;                 /* samples that gave warnings */
+#define RS_STUDY_SEQUENCES 6     /* rs_trip_sequence values */
+    long sequence_count[RS_STUDY_SEQUENCES]; /* samples per sequence (dynamic: as simulated; paper: static) */
 } rs_study_report;
 void rs_study_print(FILE *f, const rs_study_report *r);
 /* key,value,unit rows: samples, seed, mean_rpm, std_rpm, p00135_rpm, p50_rpm, p99865_rpm,

@@ -9,6 +9,7 @@
 #include "rs_output.h"
 
 #define Z95 1.959963984540054
+_Static_assert(RS_STUDY_SEQUENCES == RS_SEQ_OUTER_RESEATED + 1, "one count per rs_trip_sequence");
 
 static double rpm(double omega) { return omega / RS_RPM; }
 
@@ -66,6 +67,12 @@ void rs_study_print(FILE *f, const rs_study_report *r)
         for (int j = 0; j < tc->n_tolerances; j++) sum += r->share[j];
         fprintf(f, "  the linear fit explains R^2 = %.5f of the variance (the shares add up to %.5f)\n", r->r2, sum);
     }
+    fprintf(f, "How the samples trip (%s):", !strcmp(r->method, "dynamic") ? "as simulated" : "the static sequence");
+    for (int k = 0; k < RS_STUDY_SEQUENCES; k++)
+        if (r->sequence_count[k])
+            fprintf(f, " %s %ld (%.4g %%)", rs_trip_sequence_token((rs_trip_sequence)k), r->sequence_count[k],
+                    100.0 * (double)r->sequence_count[k] / (double)s->n);
+    fputc('\n', f);
     if (r->warned) fprintf(f, "  %ld samples gave warnings (run `rotspring trip` on one to see them)\n", r->warned);
     fprintf(f, "%.3f s for the samples on %d thread%s x %d process%s: %.0f samples/s\n", r->seconds, r->threads,
             r->threads == 1 ? "" : "s", r->ranks, r->ranks == 1 ? "" : "es",
@@ -121,6 +128,11 @@ int rs_study_write_summary(const char *path, const rs_study_report *r, rs_diag *
         kv(&w, key, r->oat_rpm[2 + 2 * j] - r->nominal_rpm, 1, "rpm");
         snprintf(key, sizeof key, "variance_share.%s", setting);
         kv(&w, key, r->share ? r->share[j] : 0, r->share != NULL, "");
+    }
+    for (int k = 0; k < RS_STUDY_SEQUENCES; k++) {
+        char key[96];
+        snprintf(key, sizeof key, "sequence_samples.%s", rs_trip_sequence_token((rs_trip_sequence)k));
+        kv(&w, key, (double)r->sequence_count[k], 1, "");
     }
     kv(&w, "seconds", r->seconds, 1, "s");
     return rs_outfile_commit(&o, d);
