@@ -283,6 +283,69 @@ START_TEST(curves_case_by_the_ratio)
 }
 END_TEST
 
+/* --fe-per-sample against the ratio: a coarse linear helix table for the inner spring (12 per
+ * coil, 3 x 6 x 3 points: fast) and a bar table for the outer one, the inner wire diameter
+ * varied by +-0.005 mm.  Both give the same nominal point (to 1e-7); the one-at-a-time effects (19 rpm)
+ * agree within 5 % (the ratio misses how the FE / closed-form ratio itself changes with the
+ * wire, 3.7 % for this coarse helix); every sample within 5 % of its distance from the nominal
+ * speed. */
+START_TEST(fe_per_sample_agrees_with_the_ratio)
+{
+    char dir[4200], tab[4400], cfg[4400], a_csv[4400], b_csv[4400], sa[4400], sb[4400], line[2048];
+    snprintf(dir, sizeof dir, "%s", rs_test_tmpdir());
+    char src_trip[4200];
+    snprintf(src_trip, sizeof src_trip, "%s", rs_test_source_path("cases/trip.cfg"));
+    snprintf(tab, sizeof tab, "%s/ih.csv", dir);
+    const char *c1[] = {"curve", src_trip, "--spring", "inner", "--model", "helix", "--elements", "12", "--lengths", "3",
+                        "--speeds", "6", "--positions", "3", "--linear", "-o", tab, NULL};
+    ck_assert_int_eq(rs_test_run_cli(c1, NULL, NULL), 0);
+    snprintf(tab, sizeof tab, "%s/ob.csv", dir);
+    const char *c2[] = {"curve", src_trip, "--spring", "outer", "--model", "bar", "-o", tab, NULL};
+    ck_assert_int_eq(rs_test_run_cli(c2, NULL, NULL), 0);
+    snprintf(cfg, sizeof cfg, "%s/small.cfg", dir);
+    FILE *in = fopen(src_trip, "r"), *out = fopen(cfg, "w");
+    while (fgets(line, sizeof line, in))
+        fputs(strncmp(line, "spring_model", 12) ? line : "spring_model = \"curves:ih.csv,ob.csv\";\n", out);
+    fputs("tolerances = ( { setting = \"springs.[0].wire_diameter\"; plus_minus = \"0.005 mm\"; } );\n", out);
+    fclose(in);
+    fclose(out);
+    snprintf(a_csv, sizeof a_csv, "%s/a.csv", dir);
+    snprintf(b_csv, sizeof b_csv, "%s/b.csv", dir);
+    snprintf(sa, sizeof sa, "%s/sa.csv", dir);
+    snprintf(sb, sizeof sb, "%s/sb.csv", dir);
+    char *report = NULL;
+    const char *r1[] = {"tolerance", cfg, "--samples", "20", "--fe-per-sample", "--csv", a_csv, "--summary", sa, NULL};
+    ck_assert_int_eq(rs_test_run_cli(r1, &report, NULL), 0);
+    ck_assert_ptr_nonnull(strstr(report, "regenerated for every sample"));
+    free(report);
+    const char *r2[] = {"tolerance", cfg, "--samples", "20", "--csv", b_csv, "--summary", sb, NULL};
+    ck_assert_int_eq(rs_test_run_cli(r2, NULL, NULL), 0);
+    double nominal = rs_test_summary_value(sa, "nominal_rpm", NULL, 0);
+    /* the regenerated nominal table against the one `curve` wrote: the same FE model, up to the
+     * linear sweep's checked reduced model (docs/benchmark.md, about 1e-8) */
+    ck_assert_rel(nominal, rs_test_summary_value(sb, "nominal_rpm", NULL, 0), 1e-7);
+    const char *keys[] = {"minus_tol_rpm.springs.[0].wire_diameter", "plus_tol_rpm.springs.[0].wire_diameter"};
+    for (int k = 0; k < 2; k++) {
+        double fe = rs_test_summary_value(sa, keys[k], NULL, 0), ratio = rs_test_summary_value(sb, keys[k], NULL, 0);
+        ck_assert_msg(fabs(fe) > 5, "%s = %g: the wire should matter", keys[k], fe);
+        ck_assert_rel(ratio, fe, 0.05);
+    }
+    FILE *fa = fopen(a_csv, "r"), *fb = fopen(b_csv, "r");
+    char la[1024], lb[1024];
+    ck_assert(fgets(la, sizeof la, fa) && fgets(lb, sizeof lb, fb));
+    int rows = 0;
+    while (fgets(la, sizeof la, fa) && fgets(lb, sizeof lb, fb)) {
+        double ya = field(la, 2), yb = field(lb, 2);
+        ck_assert_msg(fabs(ya - yb) <= 0.05 * fabs(ya - nominal) + 1e-6, "sample %d: %.6f (FE) against %.6f (ratio)",
+                      rows, ya, yb);
+        rows++;
+    }
+    fclose(fa);
+    fclose(fb);
+    ck_assert_int_eq(rows, 20);
+}
+END_TEST
+
 /* --plot draws the histogram and tornado and keeps its .gp and .dat (gnuplot is a build requirement). */
 START_TEST(plot_keeps_script_and_data)
 {
@@ -312,6 +375,7 @@ int main(void)
     tcase_add_test(tc, bad_tolerances_and_usage);
     tcase_add_test(tc, plot_keeps_script_and_data);
     tcase_add_test(tc, curves_case_by_the_ratio);
+    tcase_add_test(tc, fe_per_sample_agrees_with_the_ratio);
     suite_add_tcase(s, tc);
     return rs_test_main(s);
 }

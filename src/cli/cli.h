@@ -138,6 +138,9 @@ int rs_cli_study_samples(rs_cli_study *s, const rs_study_plan *plan, long first,
 /* 1 when the case's springs are FE curves and tolerances vary a spring: each sample then uses
  * its closed form times the nominal curves' FE / closed-form ratio (docs/studies.md 2). */
 int rs_cli_study_uses_ratio(const rs_cli_study *s);
+/* With the ratio: regenerate each sample's FE curves of the varied springs instead (slow, exact;
+ * the nominal tables' model settings and axes), no effect otherwise. */
+void rs_cli_study_fe_per_sample(rs_cli_study *s);
 /* Samples that gave warnings so far. */
 long rs_cli_study_warned(const rs_cli_study *s);
 

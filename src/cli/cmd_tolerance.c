@@ -14,7 +14,7 @@
 
 typedef struct tolerance_args {
     const char *case_path, *csv, *summary, *plot;
-    int method, progress;
+    int method, progress, fe_per_sample;
     long samples;
     uint64_t seed;
 } tolerance_args;
@@ -29,6 +29,8 @@ static int parse_args(int argc, char **argv, tolerance_args *a, rs_diag *d)
         const char *arg = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
         if (!strcmp(arg, "--progress")) {
             a->progress = 1;
+        } else if (!strcmp(arg, "--fe-per-sample")) {
+            a->fe_per_sample = 1;
         } else if (!strcmp(arg, "--samples") || !strcmp(arg, "--seed") || !strcmp(arg, "--method") ||
                    !strcmp(arg, "--csv") || !strcmp(arg, "--summary") || !strcmp(arg, "--plot")) {
             if (!val) return rs_cli_usage_error(d, "tolerance", "%s needs a value", arg);
@@ -124,6 +126,7 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     }
     rs_study_plan plan = {nt, inputs, a.samples, a.seed};
     rs_cli_study *study = status == RS_OK ? rs_cli_study_new(&base, &src, a.method, threads, 0, d) : NULL;
+    if (study && a.fe_per_sample) rs_cli_study_fe_per_sample(study);
     double *y = malloc((size_t)a.samples * sizeof *y), x[RS_TRIP_MAX_TOLERANCES];
     double *seq = malloc((size_t)a.samples * sizeof *seq);
     double oat[2 * RS_TRIP_MAX_TOLERANCES + 1];
@@ -141,8 +144,13 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     }
     if (status == RS_OK && rank == 0) rs_trip_case_echo(stderr, &base); /* the echo is a diagnostic (README) */
     if (status == RS_OK && rank == 0 && rs_cli_study_uses_ratio(study))
-        printf("Springs: the case's FE curves are for the nominal springs; each sample uses its closed form\n"
-               "times the nominal curves' FE / closed-form ratio at the same seats and speed\n");
+        printf(a.fe_per_sample ? "Springs: the FE curves of the varied springs are regenerated for every sample\n"
+                                 "(--fe-per-sample: the nominal tables' model and axes)\n"
+                               : "Springs: the case's FE curves are for the nominal springs; each sample uses its closed form\n"
+                                 "times the nominal curves' FE / closed-form ratio at the same seats and speed\n");
+    if (status == RS_OK && a.fe_per_sample && !rs_cli_study_uses_ratio(study))
+        rs_diag_warning(d, a.case_path, 0, "spring_model",
+                        "--fe-per-sample has no effect: no tolerance varies a spring of FE curves");
     if (status == RS_OK && rank == 0) {
         printf("Tolerance study of %s: %ld samples, seed %llu, %s, %d thread%s x %d process%s\n", a.case_path,
                a.samples, (unsigned long long)a.seed,

@@ -58,7 +58,7 @@ static const cli_command commands[] = {
      "                 environment.temperature); flags knife edges where the sequence changes\n"},
     {"tolerance", rs_cmd_tolerance,
      "tolerance CASE [--samples N] [--seed S] [--method paper|dynamic] [--csv FILE] [--summary FILE]\n"
-     "                 [--plot FILE] [--progress]\n"
+     "                 [--plot FILE] [--progress] [--fe-per-sample]\n"
      "                 Monte Carlo over the case's tolerances = (...): trip-speed mean, sigma, quantiles,\n"
      "                 fraction outside acceptance = [...], sensitivities; OpenMP threads, and MPI\n"
      "                 ranks under mpirun (docs/studies.md)\n"},

@@ -7,6 +7,9 @@
 #include <string.h>
 
 #include "cli.h"
+#include "rs_curve.h"
+#include "rs_geom.h"
+#include "rs_model.h"
 
 /* spring_model = "curves:..." with spring tolerances (docs/studies.md 2): each sample's closed
  * form times the nominal springs' FE / closed-form ratio at the same seats and speed. */
@@ -48,6 +51,8 @@ struct rs_cli_study {
     rs_cli_laws nominal_laws; /* its curve tables and operating springs */
     ratio_law *laws;          /* with ratio: per thread, inner and outer */
     double *sequence;         /* per sample (absolute index), the rs_trip_sequence it followed; may be NULL */
+    int fe_per_sample;        /* with ratio: regenerate the varied springs' FE curves for every sample */
+    int varied[2];            /* inner, outer spring: a tolerance varies it */
     rs_trip_parsed **parsed;  /* per thread: the case parsed once (NULL with reparse) */
     rs_diag **diag;           /* per thread: the messages of its latest sample */
     long *failed;             /* per thread: its failing sample (-1: none) */
@@ -71,6 +76,13 @@ rs_cli_study *rs_cli_study_new(const rs_trip_case *base, const rs_trip_source *s
     int ok = s->parsed && s->diag && s->failed && s->warned;
     for (int j = 0; j < base->n_tolerances && base->spring_model == RS_SPRINGS_CURVES; j++)
         s->ratio |= !strncmp(base->tolerances[j].setting, "springs.", 8);
+    for (int j = 0; j < base->n_tolerances; j++) {
+        int k = -1;
+        if (sscanf(base->tolerances[j].setting, "springs.[%d]", &k) == 1) {
+            s->varied[0] |= k == base->inner_spring;
+            s->varied[1] |= k == base->outer_spring;
+        }
+    }
     if (ok && s->ratio) {
         /* the nominal curve laws once: a copy of base (its arrays borrowed, never freed here) */
         s->nominal = malloc(sizeof *s->nominal);
@@ -118,6 +130,42 @@ long rs_cli_study_warned(const rs_cli_study *s)
     return n;
 }
 
+void rs_cli_study_fe_per_sample(rs_cli_study *s) { s->fe_per_sample = s->ratio; }
+
+/* The FE curve table of spring sp on the axes and with the model settings of the nominal table
+ * ("helix per_coil=36 nonlinear", "bar elements=64 mass=consistent"): rs_curve_generate as
+ * `rotspring curve` makes it.  NULL (message in d) on failure. */
+static rs_curve *sample_curve(const rs_curve *nominal, const rs_spring *sp, rs_diag *d)
+{
+    rs_curve *c = rs_curve_alloc(nominal->n_length, nominal->n_speed, nominal->n_pos);
+    if (!c) return NULL;
+    memcpy(c->length, nominal->length, (size_t)nominal->n_length * sizeof *c->length);
+    memcpy(c->speed, nominal->speed, (size_t)nominal->n_speed * sizeof *c->speed);
+    memcpy(c->z_in, nominal->z_in, (size_t)nominal->n_pos * sizeof *c->z_in);
+    snprintf(c->spring, sizeof c->spring, "%s", sp->name);
+    int n = 0, helix = sscanf(nominal->settings, "helix per_coil=%d", &n) == 1;
+    int nonlinear = helix && strstr(nominal->settings, " nonlinear") != NULL;
+    rs_mesh *mesh = NULL;
+    rs_model *m = NULL;
+    if (helix) {
+        mesh = rs_mesh_helix(sp, n, d);
+        m = mesh ? rs_model_build_helix(sp, mesh, d) : NULL;
+    } else if (sscanf(nominal->settings, "bar elements=%d", &n) == 1) {
+        m = rs_model_build_1d(sp, RS_MODEL_BAR, n, RS_MASS_CONSISTENT, d);
+    } else {
+        rs_diag_error(d, nominal->source, 0, "spring_model", "--fe-per-sample: unknown model settings \"%s\"",
+                      nominal->settings);
+    }
+    int status = m ? rs_curve_generate(m, nonlinear ? sp : NULL, c, NULL, NULL, d) : RS_ERR_INPUT;
+    rs_model_free(m);
+    rs_mesh_free(mesh);
+    if (status != RS_OK) {
+        rs_curve_free(c);
+        return NULL;
+    }
+    return c;
+}
+
 /* A tolerance's value as --set takes it: SI with the SI unit (no bare-number warnings). */
 static void value_text(char *buf, size_t len, const rs_tolerance *t, double x)
 {
@@ -150,7 +198,27 @@ static int eval_sample(void *vctx, int thread, long i, const double *x, double *
         memset(&laws, 0, sizeof laws);
         if (c->ratio) tc.spring_model = RS_SPRINGS_CLOSED_FORM; /* the sample's closed forms, corrected below */
         status = rs_cli_trip_laws(&tc, &laws, d);
-        if (status == RS_OK && c->ratio) {
+        rs_curve *own[2] = {NULL, NULL};
+        if (status == RS_OK && c->fe_per_sample) {
+            const rs_trip_params *np = &c->nominal->params;
+            const int idx[2] = {tc.inner_spring, tc.outer_spring};
+            const rs_curve *nominal[2] = {NULL, NULL}; /* the nominal table of each, by its spring's name */
+            for (int k = 0; k < 2; k++)
+                for (int t = 0; t < c->nominal_laws.n_curves; t++)
+                    if (!strcmp(c->nominal_laws.curve[t]->spring, tc.springs[idx[k]].name))
+                        nominal[k] = c->nominal_laws.curve[t];
+            rs_spring_law *law[2] = {&tc.params.spring_2, &tc.params.spring_1};
+            for (int k = 0; k < 2 && status == RS_OK; k++) {
+                if (!c->varied[k]) {
+                    *law[k] = k ? np->spring_1 : np->spring_2;
+                    continue;
+                }
+                own[k] = sample_curve(nominal[k], &tc.springs[idx[k]], d);
+                if (!own[k]) status = d->n_errors ? RS_ERR_INPUT : RS_ERR_NOMEM;
+                if (own[k]) *law[k] = rs_curve_law(own[k]);
+            }
+            tc.params.omega_end = np->omega_end;
+        } else if (status == RS_OK && c->ratio) {
             const rs_trip_params *np = &c->nominal->params;
             ratio_law *rl = &c->laws[2 * thread];
             rl[0] = (ratio_law){np->spring_2, &c->nominal_laws.operating[0], &laws.operating[0]};
@@ -173,6 +241,8 @@ static int eval_sample(void *vctx, int thread, long i, const double *x, double *
             /* the simulation's sequence as played out; for the paper, the static one */
             if (c->sequence && i >= 0) c->sequence[i] = c->method == RS_METHOD_DYNAMIC ? r.sequence : st.sequence;
         }
+        rs_curve_free(own[0]);
+        rs_curve_free(own[1]);
         rs_cli_laws_free(&laws);
         rs_trip_case_free(&tc);
     }
