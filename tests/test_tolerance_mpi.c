@@ -75,6 +75,12 @@ int main(void)
     /* OpenMPI refuses root without these; the CI container runs as root */
     setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
     setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    /* under AddressSanitizer (.ci/reliability) OpenMPI's own leaks at MPI_Finalize would end the
+     * ranks; rotspring's leaks are checked by test_tolerance_cli's single-process runs */
+    char asan[1200];
+    snprintf(asan, sizeof asan, "%s%sdetect_leaks=0", getenv("ASAN_OPTIONS") ? getenv("ASAN_OPTIONS") : "",
+             getenv("ASAN_OPTIONS") ? ":" : "");
+    setenv("ASAN_OPTIONS", asan, 1);
     char probe_csv[512], probe_out[512];
     const char *dir = rs_test_tmpdir();
     snprintf(probe_csv, sizeof probe_csv, "%s/probe.csv", dir);
