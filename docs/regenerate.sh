@@ -19,7 +19,13 @@ $R curve cases/trip.cfg --spring outer --model helix -o cases/curves/outer_helix
 $R verify cases/inner.cfg --model helix --plot docs/figures/inner_helix.png > /dev/null
 $R verify cases/outer.cfg --model helix --plot docs/figures/outer_helix.png > /dev/null
 
-# 3b. the tolerance study of docs/studies.md and README (10,000 samples, seed 1)
+# 3b. Campbell diagrams (docs/modes.md 4)
+for s in inner outer; do
+  $R modes cases/$s.cfg --model helix --coriolis --plot docs/figures/${s}_campbell.png > /dev/null
+  $R modes docs/figures/${s}_campbell_wide.cfg --model helix --linear --coriolis --plot docs/figures/${s}_campbell_wide.png > /dev/null
+done
+
+# 3c. the tolerance study of docs/studies.md and README (10,000 samples, seed 1)
 $R tolerance cases/trip_tolerance.cfg --samples 10000 --plot docs/figures/tolerance_study.png | grep -E "Nominal|mean|standard|outside|R\^2"
 $R tolerance cases/trip_tolerance.cfg --samples 10000 --method dynamic | grep -E "Nominal|mean|standard|outside|R\^2"
 
