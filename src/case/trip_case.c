@@ -462,7 +462,7 @@ void rs_trip_source_free(rs_trip_source *src)
  * the overrides: their nominal values are the case's), the overrides, the
  * readers.  cfg stays alive (the caller destroys it or keeps it). */
 static int load_config(const char *path, config_t *cfg, int read_study, const rs_case_override *ov, int n_ov,
-                       rs_trip_case *tc, rs_diag *d)
+                       const rs_case_line *cached_lines, int n_cached, rs_trip_case *tc, rs_diag *d)
 {
     memset(tc, 0, sizeof *tc);
     snprintf(tc->path, sizeof tc->path, "%s", path);
@@ -491,7 +491,12 @@ static int load_config(const char *path, config_t *cfg, int read_study, const rs
         if (d->n_errors == before) rs_trip_case_read_environment(&r, root, tc);
         rs_cfg_included(cfg, path, tc->included, sizeof tc->included);
     }
-    if (d->n_errors == first) rs_cfg_record_lines(root, "", tc->lines, &tc->n_lines, RS_CASE_MAX_LINES);
+    if (d->n_errors == first && cached_lines) {
+        memcpy(tc->lines, cached_lines, (size_t)n_cached * sizeof *cached_lines);
+        tc->n_lines = n_cached;
+    } else if (d->n_errors == first) {
+        rs_cfg_record_lines(root, "", tc->lines, &tc->n_lines, RS_CASE_MAX_LINES);
+    }
     if (d->n_errors > first) {
         rs_trip_case_free(tc);
         return RS_ERR_INPUT;
@@ -508,7 +513,7 @@ int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *
     config_t cfg;
     memset(tc, 0, sizeof *tc);
     if (rs_cfg_parse(&r, src->text, &cfg) != RS_OK) return RS_ERR_INPUT;
-    int status = load_config(src->path, &cfg, 1, ov, n_ov, tc, d);
+    int status = load_config(src->path, &cfg, 1, ov, n_ov, NULL, 0, tc, d);
     config_destroy(&cfg);
     return status;
 }
@@ -516,11 +521,15 @@ int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *
 struct rs_trip_parsed {
     char path[4096];
     config_t cfg;
+    /* the line table after the first load: later loads override the same settings, so the
+     * settings and their lines stay the same (recording them is a tenth of a load) */
+    int have_lines, n_lines;
+    rs_case_line lines[RS_CASE_MAX_LINES];
 };
 
 rs_trip_parsed *rs_trip_parsed_new(const rs_trip_source *src, rs_diag *d)
 {
-    rs_trip_parsed *p = malloc(sizeof *p);
+    rs_trip_parsed *p = calloc(1, sizeof *p);
     if (!p) return NULL;
     snprintf(p->path, sizeof p->path, "%s", src->path);
     rs_reader r = {src->path, d};
@@ -540,7 +549,13 @@ void rs_trip_parsed_free(rs_trip_parsed *p)
 
 int rs_trip_case_load_parsed(rs_trip_parsed *p, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
 {
-    return load_config(p->path, &p->cfg, 0, ov, n_ov, tc, d);
+    int status = load_config(p->path, &p->cfg, 0, ov, n_ov, p->have_lines ? p->lines : NULL, p->n_lines, tc, d);
+    if (status == RS_OK && !p->have_lines) {
+        memcpy(p->lines, tc->lines, (size_t)tc->n_lines * sizeof *tc->lines);
+        p->n_lines = tc->n_lines;
+        p->have_lines = 1;
+    }
+    return status;
 }
 
 int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
