@@ -10,8 +10,8 @@
 #include "rs_trip_case.h"
 
 static const char *const top_keys[] = {"springs", "inner_plunger", "outer_plunger", "spindle",
-                                       "spring_model", "adjustment", "simulation", "environment",
-                                       "flexible", NULL};
+                                       "spring_model", "adjustment", "simulation", "environment", "tolerances",
+                                       "acceptance", "flexible", NULL};
 static const char *const inner_keys[] = {"mass", "eccentricity", "travel", "friction", "spring",
                                          "spring_inner_end", "density", "clearance", "guided_length",
                                          "diameter", NULL};
@@ -449,17 +449,35 @@ static int read_simulation(rs_reader *r, const config_setting_t *root, rs_trip_c
     return ok ? RS_OK : RS_ERR_INPUT;
 }
 
-int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
+int rs_trip_source_read(const char *path, rs_trip_source *src, rs_diag *d)
+{
+    memset(src, 0, sizeof *src);
+    snprintf(src->path, sizeof src->path, "%s", path);
+    rs_reader r = {src->path, d};
+    return rs_cfg_read_text(&r, &src->text);
+}
+
+void rs_trip_source_free(rs_trip_source *src)
+{
+    free(src->text);
+    src->text = NULL;
+}
+
+/* Everything of a load after parsing: the study's settings (read_study, before
+ * the overrides: their nominal values are the case's), the overrides, the
+ * readers.  cfg stays alive (the caller destroys it or keeps it). */
+static int load_config(const char *path, config_t *cfg, int read_study, const rs_case_override *ov, int n_ov,
+                       const rs_case_line *cached_lines, int n_cached, rs_trip_case *tc, rs_diag *d)
 {
     memset(tc, 0, sizeof *tc);
     snprintf(tc->path, sizeof tc->path, "%s", path);
     rs_trip_params_init(&tc->params);
     rs_reader r = {path, d};
-    config_t cfg;
-    if (rs_cfg_open(&r, &cfg) != RS_OK) return RS_ERR_INPUT;
+    int first = d->n_errors;
+    const config_setting_t *root = config_root_setting(cfg);
+    if (read_study) rs_trip_case_read_tolerances(&r, root, tc);
     int before = d->n_errors;
-    for (int i = 0; i < n_ov; i++) apply_override(&r, &cfg, &ov[i]);
-    const config_setting_t *root = config_root_setting(&cfg);
+    for (int i = 0; i < n_ov; i++) apply_override(&r, cfg, &ov[i]);
     if (d->n_errors == before) {
         rs_cfg_check_keys(&r, root, "", top_keys);
         int springs_ok = read_springs(&r, root, tc) == RS_OK;
@@ -476,17 +494,83 @@ int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs
         read_adjustment(&r, root, tc);
         read_simulation(&r, root, tc);
         if (d->n_errors == before) rs_trip_case_read_environment(&r, root, tc);
-        rs_cfg_included(&cfg, path, tc->included, sizeof tc->included);
+        rs_cfg_included(cfg, path, tc->included, sizeof tc->included);
     }
-    if (d->n_errors == before) rs_cfg_record_lines(root, "", tc->lines, &tc->n_lines, RS_CASE_MAX_LINES);
-    config_destroy(&cfg);
-    if (d->n_errors > before) {
+    if (d->n_errors == first && cached_lines) {
+        memcpy(tc->lines, cached_lines, (size_t)n_cached * sizeof *cached_lines);
+        tc->n_lines = n_cached;
+    } else if (d->n_errors == first) {
+        rs_cfg_record_lines(root, "", tc->lines, &tc->n_lines, RS_CASE_MAX_LINES);
+    }
+    if (d->n_errors > first) {
         rs_trip_case_free(tc);
         return RS_ERR_INPUT;
     }
     tc->diag = d;
     rs_diag_set_locator(d, rs_trip_case_locate, tc);
     return RS_OK;
+}
+
+int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
+                             rs_diag *d)
+{
+    rs_reader r = {src->path, d};
+    config_t cfg;
+    memset(tc, 0, sizeof *tc);
+    if (rs_cfg_parse(&r, src->text, &cfg) != RS_OK) return RS_ERR_INPUT;
+    int status = load_config(src->path, &cfg, 1, ov, n_ov, NULL, 0, tc, d);
+    config_destroy(&cfg);
+    return status;
+}
+
+struct rs_trip_parsed {
+    char path[4096];
+    config_t cfg;
+    /* the line table after the first load: later loads override the same settings, so the
+     * settings and their lines stay the same (recording them is a tenth of a load) */
+    int have_lines, n_lines;
+    rs_case_line lines[RS_CASE_MAX_LINES];
+};
+
+rs_trip_parsed *rs_trip_parsed_new(const rs_trip_source *src, rs_diag *d)
+{
+    rs_trip_parsed *p = calloc(1, sizeof *p);
+    if (!p) return NULL;
+    snprintf(p->path, sizeof p->path, "%s", src->path);
+    rs_reader r = {src->path, d};
+    if (rs_cfg_parse(&r, src->text, &p->cfg) != RS_OK) {
+        free(p);
+        return NULL;
+    }
+    return p;
+}
+
+void rs_trip_parsed_free(rs_trip_parsed *p)
+{
+    if (!p) return;
+    config_destroy(&p->cfg);
+    free(p);
+}
+
+int rs_trip_case_load_parsed(rs_trip_parsed *p, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
+{
+    int status = load_config(p->path, &p->cfg, 0, ov, n_ov, p->have_lines ? p->lines : NULL, p->n_lines, tc, d);
+    if (status == RS_OK && !p->have_lines) {
+        memcpy(p->lines, tc->lines, (size_t)tc->n_lines * sizeof *tc->lines);
+        p->n_lines = tc->n_lines;
+        p->have_lines = 1;
+    }
+    return status;
+}
+
+int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d)
+{
+    rs_trip_source src;
+    memset(tc, 0, sizeof *tc);
+    int status = rs_trip_source_read(path, &src, d);
+    if (status == RS_OK) status = rs_trip_case_load_source(&src, ov, n_ov, tc, d);
+    rs_trip_source_free(&src);
+    return status == RS_OK ? RS_OK : RS_ERR_INPUT;
 }
 
 /* Screwing the bushing in by `turns` moves both plungers' rest position

@@ -20,6 +20,7 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d);
 int rs_cmd_sweep(int argc, char **argv, rs_diag *d);
 int rs_cmd_adjust(int argc, char **argv, rs_diag *d);
 int rs_cmd_modes(int argc, char **argv, rs_diag *d);
+int rs_cmd_tolerance(int argc, char **argv, rs_diag *d);
 
 /* Report a usage problem in d and return RS_ERR_USAGE. */
 int rs_cli_usage_error(rs_diag *d, const char *command, const char *fmt, ...)
@@ -43,6 +44,9 @@ int rs_cli_modes_critical(FILE *f, const rs_model *m, const rs_spring *s, double
 
 /* The modes section of `rotspring bench` (bench_modes.c); quick: fewer repeats. */
 int rs_cli_bench_modes(int quick, rs_diag *d);
+/* The tolerance-study section (bench_study.c): 10,000 samples of cases/trip_tolerance.cfg by the
+ * paper's method (direct and fast path, 1 and 2 threads) and the dynamic one; quick: fewer. */
+int rs_cli_bench_study(int quick, rs_diag *d);
 /* The flexible-spring trip section of `rotspring bench` (bench_dyn.c). */
 int rs_cli_bench_dyn(int quick, rs_diag *d);
 
@@ -113,6 +117,34 @@ void rs_cli_laws_free(rs_cli_laws *laws);
 int rs_cli_trip_point(const rs_trip_case *tc, int method, rs_trip_static *st, rs_trip_estimate *e,
                       rs_trip_result *r, rs_trip_traj *traj, rs_diag *d);
 
+/* ---- the samples of a tolerance study (study_eval.c, docs/studies.md) ---- */
+#include "rs_study.h"
+/* The evaluation of a study of base (its tolerances) on threads threads: each
+ * sample a load of src with the tolerances as --set overrides, then the
+ * method's trip speed.  reparse: parse the case text for every sample (the
+ * direct path); else once per thread, overriding in place (the fast path,
+ * the same results).  NULL when out of memory. */
+typedef struct rs_cli_study rs_cli_study;
+rs_cli_study *rs_cli_study_new(const rs_trip_case *base, const rs_trip_source *src, int method, int threads,
+                               int reparse, rs_diag *d);
+void rs_cli_study_free(rs_cli_study *s);
+/* One point x (SI, per tolerance) on thread 0: its trip speed [rpm] (NAN: no trip),
+ * its messages appended to d.  RS_OK or the failure. */
+int rs_cli_study_point(rs_cli_study *s, const double *x, double *y_rpm, rs_diag *d);
+/* Samples [first, last) of plan into y[first..last) (rs_study_run) and, when sequence is not
+ * NULL, the rs_trip_sequence each followed into sequence[first..last) (the simulation's, or for
+ * the paper's method the static one); progress on stderr when progress is set; the lowest
+ * failing sample's messages into d. */
+int rs_cli_study_samples(rs_cli_study *s, const rs_study_plan *plan, long first, long last, int progress, int ranks,
+                         double *y, double *sequence, long *failed, rs_diag *d);
+/* 1 when the case's springs are FE curves and tolerances vary a spring: each sample then uses
+ * its closed form times the nominal curves' FE / closed-form ratio (docs/studies.md 2). */
+int rs_cli_study_uses_ratio(const rs_cli_study *s);
+/* With the ratio: regenerate each sample's FE curves of the varied springs instead (slow, exact;
+ * the nominal tables' model settings and axes), no effect otherwise. */
+void rs_cli_study_fe_per_sample(rs_cli_study *s);
+/* Samples that gave warnings so far. */
+long rs_cli_study_warned(const rs_cli_study *s);
 /* ---- spring_model = "flexible" (trip_flex_cli.c, docs/trip.md 14) ---- */
 #include "rs_dyn.h"
 /* Run the flexible trip of tc (laws from rs_cli_trip_laws).  fr's samples: rs_dyn_trip_result_free. */

@@ -1,0 +1,227 @@
+/* cmd_tolerance.c: rotspring tolerance: Monte Carlo trip-speed scatter from a trip case's tolerances */
+/* SPDX-License-Identifier: MIT */
+#include <errno.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "rs_output.h"
+#include "rs_study.h"
+
+typedef struct tolerance_args {
+    const char *case_path, *csv, *summary, *plot;
+    int method, progress, fe_per_sample;
+    long samples;
+    uint64_t seed;
+} tolerance_args;
+
+static int parse_args(int argc, char **argv, tolerance_args *a, rs_diag *d)
+{
+    memset(a, 0, sizeof *a);
+    a->method = RS_METHOD_PAPER;
+    a->samples = 1000;
+    a->seed = 1;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(arg, "--progress")) {
+            a->progress = 1;
+        } else if (!strcmp(arg, "--fe-per-sample")) {
+            a->fe_per_sample = 1;
+        } else if (!strcmp(arg, "--samples") || !strcmp(arg, "--seed") || !strcmp(arg, "--method") ||
+                   !strcmp(arg, "--csv") || !strcmp(arg, "--summary") || !strcmp(arg, "--plot")) {
+            if (!val) return rs_cli_usage_error(d, "tolerance", "%s needs a value", arg);
+            i++;
+            if (!strcmp(arg, "--samples")) {
+                int n;
+                if (rs_cli_parse_int(d, "tolerance", "--samples", val, 10, 10000000, &n) != RS_OK)
+                    return RS_ERR_USAGE;
+                a->samples = n;
+            }
+            if (!strcmp(arg, "--seed")) {
+                char *end;
+                errno = 0;
+                unsigned long long s = strtoull(val, &end, 10);
+                if (!*val || *end || val[0] == '-' || errno)
+                    return rs_cli_usage_error(d, "tolerance", "--seed expects a whole number 0 .. 2^64-1 (got \"%s\")",
+                                              val);
+                a->seed = s;
+            }
+            if (!strcmp(arg, "--method")) {
+                if (rs_cli_trip_method(d, "tolerance", val, &a->method) != RS_OK) return RS_ERR_USAGE;
+                if (a->method == (RS_METHOD_PAPER | RS_METHOD_DYNAMIC))
+                    return rs_cli_usage_error(d, "tolerance", "--method expects paper or dynamic (one per study)");
+            }
+            if (!strcmp(arg, "--csv")) a->csv = val;
+            if (!strcmp(arg, "--summary")) a->summary = val;
+            if (!strcmp(arg, "--plot")) a->plot = val;
+        } else if (arg[0] == '-' && arg[1]) {
+            return rs_cli_usage_error(d, "tolerance", "unknown option \"%s\"", arg);
+        } else if (!a->case_path) {
+            a->case_path = arg;
+        } else {
+            return rs_cli_usage_error(d, "tolerance", "more than one case file (\"%s\")", arg);
+        }
+    }
+    if (!a->case_path) return rs_cli_usage_error(d, "tolerance", "missing TRIPCASE file");
+    if (a->plot && !rs_plot_terminal(a->plot))
+        return rs_cli_usage_error(d, "tolerance", "--plot expects a .png, .svg or .pdf file (got \"%s\")", a->plot);
+    return RS_OK;
+}
+
+/* Name the point the study stopped at (its own messages are in d already). */
+static void report_failure(rs_diag *d, const rs_trip_case *base, long i, const double *x)
+{
+    char what[1200] = "";
+    for (int j = 0; j < base->n_tolerances; j++) {
+        size_t used = strlen(what);
+        const rs_tolerance *t = &base->tolerances[j];
+        snprintf(what + used, sizeof what - used, "%s%s = %.6g%s%s", j ? ", " : "", t->setting, x[j] / t->unit_scale,
+                 t->unit[0] ? " " : "", t->unit);
+    }
+    if (i < 0)
+        rs_diag_error(d, base->path, 0, "tolerances", "the study stops at the nominal or one-at-a-time point %s", what);
+    else
+        rs_diag_error(d, base->path, 0, "tolerances", "the study stops at sample %ld (%s): see above", i, what);
+}
+
+int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
+{
+    tolerance_args a;
+    int status = parse_args(argc, argv, &a, d);
+    if (status != RS_OK) return status;
+    rs_trip_case base;
+    status = rs_trip_case_load(a.case_path, NULL, 0, &base, d);
+    if (status != RS_OK) return status;
+    int nt = base.n_tolerances;
+    if (nt == 0) {
+        rs_diag_error(d, a.case_path, 0, "tolerances",
+                      "the case has no tolerances = ( { setting = \"...\"; plus_minus = \"...\"; }, ... ) to study");
+        rs_trip_case_free(&base);
+        return RS_ERR_INPUT;
+    }
+    rs_cli_io io;
+    memset(&io, 0, sizeof io);
+    rs_cli_io_trip_inputs(&io, &base);
+    rs_cli_io_output(&io, "--csv", a.csv);
+    rs_cli_io_output(&io, "--summary", a.summary);
+    rs_cli_io_figure(&io, "--plot", a.plot);
+    status = rs_cli_io_check(&io, d);
+    if (status != RS_OK) {
+        rs_trip_case_free(&base);
+        return status;
+    }
+    rs_study_mpi_init(NULL, NULL);
+    int rank = rs_study_rank(), ranks = rs_study_ranks(), threads = omp_get_max_threads();
+    rs_trip_source src;
+    status = rs_trip_source_read(a.case_path, &src, d);
+    rs_study_input inputs[RS_TRIP_MAX_TOLERANCES];
+    for (int j = 0; j < nt; j++) {
+        inputs[j].nominal = base.tolerances[j].nominal;
+        inputs[j].plus_minus = base.tolerances[j].plus_minus;
+        inputs[j].distribution = base.tolerances[j].distribution == RS_DIST_UNIFORM ? RS_STUDY_UNIFORM : RS_STUDY_NORMAL;
+    }
+    rs_study_plan plan = {nt, inputs, a.samples, a.seed};
+    rs_cli_study *study = status == RS_OK ? rs_cli_study_new(&base, &src, a.method, threads, 0, d) : NULL;
+    if (study && a.fe_per_sample) rs_cli_study_fe_per_sample(study);
+    double *y = malloc((size_t)a.samples * sizeof *y), x[RS_TRIP_MAX_TOLERANCES];
+    double *seq = malloc((size_t)a.samples * sizeof *seq);
+    double oat[2 * RS_TRIP_MAX_TOLERANCES + 1];
+    if (status == RS_OK && (!study || !y || !seq)) status = RS_ERR_NOMEM;
+    /* the nominal point, then each tolerance at -tol and +tol, the others nominal */
+    for (int k = 0; status == RS_OK && k < 2 * nt + 1; k++) {
+        for (int j = 0; j < nt; j++) x[j] = inputs[j].nominal;
+        if (k > 0) x[(k - 1) / 2] += (k % 2 ? -1 : 1) * inputs[(k - 1) / 2].plus_minus;
+        rs_diag *sink = k == 0 ? d : rs_diag_alloc(); /* the nominal's warnings, once */
+        if (!sink) status = RS_ERR_NOMEM;
+        if (sink) status = rs_cli_study_point(study, x, &oat[k], sink);
+        if (status != RS_OK && sink != d) rs_diag_append(d, sink);
+        if (sink != d) rs_diag_free(sink);
+        if (status != RS_OK) report_failure(d, &base, -1, x);
+    }
+    if (status == RS_OK && rank == 0) rs_trip_case_echo(stderr, &base); /* the echo is a diagnostic (README) */
+    if (status == RS_OK && rank == 0 && rs_cli_study_uses_ratio(study))
+        printf(a.fe_per_sample ? "Springs: the FE curves of the varied springs are regenerated for every sample\n"
+                                 "(--fe-per-sample: the nominal tables' model and axes)\n"
+                               : "Springs: the case's FE curves are for the nominal springs; each sample uses its closed form\n"
+                                 "times the nominal curves' FE / closed-form ratio at the same seats and speed\n");
+    if (status == RS_OK && a.fe_per_sample && !rs_cli_study_uses_ratio(study))
+        rs_diag_warning(d, a.case_path, 0, "spring_model",
+                        "--fe-per-sample has no effect: no tolerance varies a spring of FE curves");
+    if (status == RS_OK && rank == 0) {
+        printf("Tolerance study of %s: %ld samples, seed %llu, %s, %d thread%s x %d process%s\n", a.case_path,
+               a.samples, (unsigned long long)a.seed,
+               a.method == RS_METHOD_PAPER ? "the paper's estimate (P34-P41)" : "the time-domain simulation", threads,
+               threads == 1 ? "" : "s", ranks, ranks == 1 ? "" : "es");
+        fflush(stdout);
+    }
+    double t0 = omp_get_wtime();
+    long failed = -1;
+    if (status == RS_OK) {
+        long first, last;
+        rs_study_block(a.samples, rank, ranks, &first, &last);
+        for (long i = first; i < last; i++) seq[i] = RS_SEQ_NONE;
+        status = rs_cli_study_samples(study, &plan, first, last, rank == 0 && (a.progress || isatty(2)), ranks, y,
+                                      seq, &failed, d);
+        status = rs_study_gather(y, a.samples, status, &failed);
+        long none = -1;
+        if (status == RS_OK) status = rs_study_gather(seq, a.samples, RS_OK, &none);
+        if (status != RS_OK && failed >= 0) {
+            rs_study_sample(&plan, failed, x);
+            report_failure(d, &base, failed, x);
+        }
+    }
+    double seconds = omp_get_wtime() - t0;
+    long warned = study ? rs_cli_study_warned(study) : 0;
+    rs_study_stats stats;
+    double share[RS_TRIP_MAX_TOLERANCES], slope[RS_TRIP_MAX_TOLERANCES], r2 = NAN;
+    int have_shares = 0;
+    if (status == RS_OK && rank == 0) {
+        double lo = base.has_acceptance ? base.acceptance[0] / RS_RPM : 0, hi = base.has_acceptance ? base.acceptance[1] / RS_RPM : 0;
+        status = rs_study_statistics(y, a.samples, lo, hi, &stats);
+        if (status == RS_ERR_PHYSICS)
+            rs_diag_error(d, a.case_path, 0, "tolerances", "no sample trips: there are no trip-speed statistics");
+        double *xs = status == RS_OK ? malloc((size_t)a.samples * (size_t)nt * sizeof *xs) : NULL;
+        if (status == RS_OK && !xs) status = RS_ERR_NOMEM;
+        if (status == RS_OK) {
+            for (long i = 0; i < a.samples; i++) rs_study_sample(&plan, i, xs + i * nt);
+            have_shares = rs_study_variance_shares(xs, y, a.samples, nt, slope, share, &r2) == RS_OK;
+        }
+        free(xs);
+    }
+    if (status == RS_OK && rank == 0) {
+        rs_study_report rep = {&base, a.method == RS_METHOD_PAPER ? "paper" : "dynamic", &plan, a.seed, threads, ranks,
+                               seconds, oat[0], oat, &stats, have_shares ? share : NULL, have_shares ? slope : NULL,
+                               r2, y, warned, {0}};
+        for (long i = 0; i < a.samples; i++) {
+            int k = (int)seq[i];
+            if (k >= 0 && k < RS_STUDY_SEQUENCES) rep.sequence_count[k]++;
+        }
+        rs_study_print(stdout, &rep);
+        if (status == RS_OK && a.csv) {
+            status = rs_study_write_csv(a.csv, &rep, d);
+            if (status == RS_OK) fprintf(stderr, "CSV written to %s\n", rs_cli_out_name(a.csv));
+        }
+        if (status == RS_OK && a.summary) {
+            status = rs_study_write_summary(a.summary, &rep, d);
+            if (status == RS_OK) fprintf(stderr, "Summary written to %s\n", rs_cli_out_name(a.summary));
+        }
+        if (status == RS_OK && a.plot) {
+            status = rs_study_plot(a.plot, &rep, d);
+            if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
+        }
+    }
+    rs_cli_study_free(study);
+    free(y);
+    free(seq);
+    rs_trip_source_free(&src);
+    rs_trip_case_free(&base);
+    if (rank != 0) { /* rank 0 speaks for all */
+        d->n = d->n_dropped = 0;
+    }
+    rs_study_mpi_finalize();
+    return status;
+}
