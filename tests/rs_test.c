@@ -358,3 +358,35 @@ int rs_test_trip_run(const rs_trip_params *p, rs_trip_result *r, rs_trip_traj *t
     rs_diag_free(d);
     return status;
 }
+
+char *rs_test_read_file(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    char *s = NULL;
+    long n = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
+    if (n >= 0 && fseek(f, 0, SEEK_SET) == 0 && (s = malloc((size_t)n + 1)) != NULL) {
+        size_t got = fread(s, 1, (size_t)n, f);
+        s[got] = '\0';
+        if (len) *len = got;
+    }
+    fclose(f);
+    return s;
+}
+
+void rs_test_expect_bad_cases(const char *command, const rs_bad_case *bad, int n)
+{
+    for (int i = 0; i < n; i++) {
+        char sum[512];
+        const char *out = rs_test_tmpdir();
+        snprintf(sum, sizeof sum, "%s/s.csv", out);
+        const char *args[] = {command, bad[i].path, "--summary", sum, NULL};
+        char *err = NULL;
+        ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 1);
+        const char *hit = err ? strstr(err, bad[i].message) : NULL;
+        ck_assert_msg(hit && (hit == err || hit[-1] == '\n'), "%s %s:\n  got  %s\n  want %s", command,
+                      bad[i].path, err, bad[i].message);
+        ck_assert_int_eq(rs_test_dir_entries(out), 0);
+        free(err);
+    }
+}

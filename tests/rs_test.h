@@ -49,6 +49,12 @@ typedef struct rs_bad_case {
  * Returns the count (fails the test if a .err file is missing). */
 int rs_test_bad_cases(const char *prefix, const char *skip, rs_bad_case **out);
 
+/* The whole file as a NUL-terminated string (malloc'd, caller frees), its length in *len
+ * (len may be NULL); NULL when it cannot be opened or read. */
+char *rs_test_read_file(const char *path, size_t *len);
+/* Run `rotspring COMMAND PATH --summary TMP/s.csv` for each bad case: exit 1, its message
+ * a line of its own on stderr (the case echo may precede it), nothing written. */
+void rs_test_expect_bad_cases(const char *command, const rs_bad_case *bad, int n);
 /* 1 when the file exists. */
 int rs_test_exists(const char *path);
 /* Number of entries in a directory (excluding . and ..), -1 on error. */

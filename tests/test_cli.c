@@ -380,19 +380,6 @@ START_TEST(export_ccx_decks)
 END_TEST
 
 /* The whole file, malloc'd. */
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    ck_assert_msg(f != NULL, "cannot open %s", path);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    rewind(f);
-    char *s = malloc((size_t)n + 1);
-    ck_assert_uint_eq(fread(s, 1, (size_t)n, f), (size_t)n);
-    s[n] = '\0';
-    fclose(f);
-    return s;
-}
 
 /* opt appears in text as a whole option (not as the start of a longer one). */
 static int has_option(const char *text, const char *opt)
@@ -415,7 +402,8 @@ START_TEST(help_lists_every_option)
     /* the commands with one source file each (export and compare share cmd_ccx.c) */
     static const char *const names[] = {"verify", "info", "mesh", "curve", "trip", "sweep", "adjust", "bench", "tolerance"};
     const size_t n_names = sizeof names / sizeof names[0];
-    char *readme = slurp(rs_test_source_path("README.md"));
+    char *readme = rs_test_read_file(rs_test_source_path("README.md"), NULL);
+    ck_assert_ptr_nonnull(readme);
     char *block = strstr(readme, "## Commands\n\n```\n");
     ck_assert_ptr_nonnull(block);
     char *block_end = strstr(block + 16, "```");
@@ -427,7 +415,8 @@ START_TEST(help_lists_every_option)
     for (size_t c = 0; c < n_names; c++) {
         char path[256], *out = NULL, *err = NULL;
         snprintf(path, sizeof path, "src/cli/cmd_%.60s.c", names[c]);
-        char *src = slurp(rs_test_source_path(path));
+        char *src = rs_test_read_file(rs_test_source_path(path), NULL);
+        ck_assert_msg(src != NULL, "cannot read %s", path);
         const char *h1[] = {names[c], "--help", NULL}, *h2[] = {names[c], "-h", NULL};
         ck_assert_int_eq(rs_test_run_cli(h1, &out, &err), 0);
         ck_assert_msg(strncmp(out, "usage: rotspring ", 17) == 0 && !err[0], "%s --help: %s / %s", names[c], out, err);

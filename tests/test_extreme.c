@@ -29,19 +29,6 @@ static const char *non_finite_word(const char *text)
     return NULL;
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    size_t got = fread(buf, 1, (size_t)n, f);
-    buf[got] = '\0';
-    fclose(f);
-    return buf;
-}
 
 static void assert_finite_text(const char *what, const char *text)
 {
@@ -70,7 +57,7 @@ static void run_and_scan(const char *const *args, const char *dir)
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
         snprintf(label, sizeof label, "%s: file %s", what, e->d_name);
         if (strstr(e->d_name, ".png")) continue; /* binary */
-        char *text = slurp(path);
+        char *text = rs_test_read_file(path, NULL);
         assert_finite_text(label, text);
         free(text);
         remove(path);

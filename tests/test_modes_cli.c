@@ -8,16 +8,6 @@
 #include "rs_test.h"
 #include "rs_util.h"
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    ck_assert_ptr_nonnull(f);
-    static char buf[1 << 16];
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    buf[n] = '\0';
-    fclose(f);
-    return buf;
-}
 
 /* The chain of cases/inner.cfg (64 elements): its first frequency is the
  * exact discrete one, 2 n sqrt(k/m_s) sin(pi/(2 n)) / (2 pi) at rest, and
@@ -35,7 +25,8 @@ START_TEST(chain_csv)
     ck_assert_msg(code == 0, "exit %d: %s", code, err);
     ck_assert_ptr_nonnull(strstr(out, "problem: spin-softened (no Coriolis), linear K"));
     ck_assert_ptr_nonnull(strstr(out, "lowest axial critical speed from the modes"));
-    char *text = slurp(csv);
+    char *text = rs_test_read_file(csv, NULL);
+    ck_assert_ptr_nonnull(text);
     const char *header = "model,speed_rpm,z_a_m,mode,frequency_hz,kind,axial_fraction,lateral_y_fraction,"
                          "lateral_x_fraction,torsional_fraction,note\n";
     ck_assert(strncmp(text, header, strlen(header)) == 0);
@@ -47,6 +38,7 @@ START_TEST(chain_csv)
     ck_assert_int_eq(sscanf(text + strlen(header), "chain,%lf,%lf,%d,%lf,axial,1,0,0,0,spin-softened linear", &rpm,
                             &za, &mode, &f),
                      4);
+    free(text);
     /* k = G d^4 / (8 D^3 n_a), m_s = rho (pi d^2/4)(pi D)(n_a + 2 n_dead) of the inner spring */
     double G = 206e9 / 2.6, d = 1.6e-3, D = 12e-3, k = G * pow(d, 4) / (8 * pow(D, 3) * 8.0);
     double m_s = 7850 * (RS_PI * d * d / 4) * (RS_PI * D) * 10.0, n = 64.0;
@@ -74,7 +66,9 @@ START_TEST(coriolis_named)
     ck_assert_int_eq(rs_test_run_cli(args, &out, NULL), 0);
     ck_assert_ptr_nonnull(strstr(out, "problem: gyroscopic (Coriolis), linear K"));
     ck_assert_ptr_nonnull(strstr(out, "largest |Re s| / |s|"));
-    ck_assert_ptr_nonnull(strstr(slurp(csv), ",gyroscopic linear\n"));
+    char *gyro = rs_test_read_file(csv, NULL);
+    ck_assert(gyro && strstr(gyro, ",gyroscopic linear\n"));
+    free(gyro);
     free(out);
 }
 END_TEST

@@ -266,20 +266,6 @@ START_TEST(nonlinear_fast_equals_point_by_point)
 END_TEST
 
 /* A whole file, malloc'd; *len its size. */
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    ck_assert_ptr_nonnull(f);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    ck_assert_uint_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
-    fclose(f);
-    buf[n] = '\0';
-    *len = (size_t)n;
-    return buf;
-}
 
 /* The files verify and curve write are the same bytes with 1 and 2 threads. */
 START_TEST(threads_byte_identical)
@@ -302,7 +288,8 @@ START_TEST(threads_byte_identical)
     unsetenv("OMP_NUM_THREADS");
     for (int k = 0; k < 2; k++) {
         size_t n1, n2;
-        char *a = slurp(csv[k][0], &n1), *b = slurp(csv[k][1], &n2);
+        char *a = rs_test_read_file(csv[k][0], &n1), *b = rs_test_read_file(csv[k][1], &n2);
+        ck_assert(a && b);
         ck_assert_uint_gt(n1, 100);
         ck_assert_msg(n1 == n2 && memcmp(a, b, n1) == 0, "%s and %s differ", csv[k][0], csv[k][1]);
         free(a);
@@ -316,7 +303,8 @@ START_TEST(case_selects_direct_sweep)
 {
     const char *dir = rs_test_tmpdir();
     size_t len;
-    char *text = slurp(rs_test_source_path("cases/inner.cfg"), &len);
+    char *text = rs_test_read_file(rs_test_source_path("cases/inner.cfg"), &len);
+    ck_assert_ptr_nonnull(text);
     char *fe = strstr(text, "mass = \"consistent\";");
     ck_assert_ptr_nonnull(fe);
     char path[4200], csv[4200];

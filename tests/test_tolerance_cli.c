@@ -9,19 +9,6 @@
 
 #define RPM (2.0 * 3.14159265358979323846 / 60.0)
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = '\0';
-    fclose(f);
-    return s;
-}
 
 /* tolerance CASE --samples N [--seed S] --summary DIR/NAME.csv [--csv DIR/NAME_samples.csv] on threads threads. */
 static int run_study(const char *cfg, const char *samples, const char *seed, const char *threads, const char *summary,
@@ -142,7 +129,7 @@ START_TEST(shipped_study_nominal_and_thread_independence)
     ck_assert_int_eq(run_study(cfg, "300", "5", "1", s1, c1, NULL), 0);
     ck_assert_int_eq(run_study(cfg, "300", "5", "2", s2, c2, NULL), 0);
     ck_assert_int_eq(run_study(cfg, "300", "6", "2", s3, c3, NULL), 0);
-    char *a = slurp(c1), *b = slurp(c2), *c = slurp(c3);
+    char *a = rs_test_read_file(c1, NULL), *b = rs_test_read_file(c2, NULL), *c = rs_test_read_file(c3, NULL);
     ck_assert(a && b && c && strlen(a) > 300 * 20);
     ck_assert_msg(strcmp(a, b) == 0, "1 and 2 threads wrote different samples");
     ck_assert(strcmp(a, c) != 0);
@@ -182,19 +169,7 @@ START_TEST(bad_tolerances_and_usage)
 {
     rs_bad_case *bad;
     int n = rs_test_bad_cases("bad_trip_tol_", NULL, &bad);
-    for (int i = 0; i < n; i++) {
-        const char *out = rs_test_tmpdir();
-        char sum[512];
-        snprintf(sum, sizeof sum, "%s/s.csv", out);
-        const char *args[] = {"tolerance", bad[i].path, "--summary", sum, NULL};
-        char *err = NULL;
-        ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 1);
-        const char *hit = err ? strstr(err, bad[i].message) : NULL;
-        ck_assert_msg(hit && (hit == err || hit[-1] == '\n'), "%s:\n  got  %s\n  want %s", bad[i].path, err,
-                      bad[i].message);
-        ck_assert_int_eq(rs_test_dir_entries(out), 0);
-        free(err);
-    }
+    rs_test_expect_bad_cases("tolerance", bad, n);
     free(bad);
     ck_assert_int_ge(n, 9);
     char trip[4200], tol[4200]; /* rs_test_source_path's buffer is static */

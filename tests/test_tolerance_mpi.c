@@ -8,19 +8,6 @@
 
 #include "rs_test.h"
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = '\0';
-    fclose(f);
-    return s;
-}
 
 /* mpirun -np 2 --oversubscribe rotspring tolerance CASE --samples N --csv CSV, stdout to OUT; its exit status. */
 static int mpirun_study(const char *samples, const char *csv, const char *out)
@@ -43,7 +30,7 @@ START_TEST(two_ranks_equal_one_process)
     snprintf(one_csv, sizeof one_csv, "%s/one.csv", dir);
     snprintf(out, sizeof out, "%s/out.txt", dir);
     ck_assert_int_eq(mpirun_study("500", mpi_csv, out), 0);
-    char *report = slurp(out);
+    char *report = rs_test_read_file(out, NULL);
     ck_assert_ptr_nonnull(strstr(report, "1 thread x 2 processes"));
     char *first = strstr(report, "Tolerance study of");
     ck_assert_msg(first && !strstr(first + 1, "Tolerance study of"), "more than one rank printed the report");
@@ -57,7 +44,7 @@ START_TEST(two_ranks_equal_one_process)
     ck_assert_int_eq(strcspn(s1, "\n"), strcspn(s2, "\n"));
     ck_assert(strncmp(s1, s2, strcspn(s1, "\n")) == 0);
     free(one_report);
-    char *a = slurp(mpi_csv), *b = slurp(one_csv);
+    char *a = rs_test_read_file(mpi_csv, NULL), *b = rs_test_read_file(one_csv, NULL);
     ck_assert(a && b && strlen(a) > 500 * 20);
     ck_assert_msg(strcmp(a, b) == 0, "2 ranks wrote other samples than 1 process");
     free(a);
@@ -86,7 +73,7 @@ int main(void)
     snprintf(probe_csv, sizeof probe_csv, "%s/probe.csv", dir);
     snprintf(probe_out, sizeof probe_out, "%s/probe.txt", dir);
     int code = mpirun_study("10", probe_csv, probe_out);
-    char *probe = slurp(probe_out);
+    char *probe = rs_test_read_file(probe_out, NULL);
     int split = code == 0 && probe && strstr(probe, "x 2 processes");
     free(probe);
     if (!split) {

@@ -55,20 +55,7 @@ START_TEST(bad_trip_cases)
 {
     rs_bad_case *bad;
     int n = rs_test_bad_cases("bad_trip_", NULL, &bad);
-    for (int i = 0; i < n; i++) {
-        char sum[512];
-        const char *out = rs_test_tmpdir();
-        snprintf(sum, sizeof sum, "%s/s.csv", out);
-        const char *args[] = {"trip", bad[i].path, "--summary", sum, NULL};
-        char *err = NULL;
-        ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 1);
-        /* the message is a line of its own on stderr (the "as understood" echo may precede it) */
-        const char *hit = err ? strstr(err, bad[i].message) : NULL;
-        ck_assert_msg(hit && (hit == err || hit[-1] == '\n'), "%s:\n  got  %s\n  want %s", bad[i].path, err,
-                      bad[i].message);
-        ck_assert_int_eq(rs_test_dir_entries(out), 0);
-        free(err);
-    }
+    rs_test_expect_bad_cases("trip", bad, n);
     free(bad);
     ck_assert_int_ge(n, 8);
 }
