@@ -3,16 +3,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 
 #include "cli.h"
 
-static double cpu_now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* A steel spring of the shipped trip case (cases/trip.cfg, docs/trip.md 8). */
 static rs_spring shipped_spring(const char *name, double d, double D, double n_a, double l0, double l)
@@ -44,15 +37,15 @@ int rs_cli_bench_dyn(int quick, rs_diag *d)
     rs_dyn_trip_result fr;
     memset(&fr, 0, sizeof fr);
     for (int k = 0; k < repeats && status == RS_OK; k++) {
-        double t0 = cpu_now();
+        double t0 = rs_cpu_seconds();
         rs_trip *t = rs_trip_alloc(&p, d);
         if (!t || rs_trip_run(t, &r, NULL) != RS_OK) status = RS_ERR_NUMERIC;
-        double t1 = cpu_now();
+        double t1 = rs_cpu_seconds();
         rs_dyn_flexible fx = {24, 0.005};
         rs_dyn_trip_result_free(&fr);
         if (status == RS_OK && rs_dyn_trip_run(rs_trip_get_params(t), &outer, &inner, &fx, &fr, d) != RS_OK)
             status = RS_ERR_NUMERIC;
-        double t2 = cpu_now();
+        double t2 = rs_cpu_seconds();
         rs_trip_free(t);
         best_q = fmin(best_q, t1 - t0);
         best_f = fmin(best_f, t2 - t1);

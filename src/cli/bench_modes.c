@@ -2,7 +2,6 @@
 /* SPDX-License-Identifier: MIT */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "cli.h"
 #include "rs_geom.h"
@@ -11,12 +10,6 @@
 #define MODES_COUNT 10
 #define CAMPBELL_SPEEDS 100
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void sort(double *t, int n)
 {
@@ -48,18 +41,18 @@ int rs_cli_bench_modes(int quick, rs_diag *d)
     rs_mesh_free(mesh);
     if (!m) return RS_ERR_NUMERIC;
     int repeats = quick ? 3 : 11, status = RS_OK;
-    double t[16], omega = 3300.0 * RS_RPM, t0 = now();
+    double t[16], omega = 3300.0 * RS_RPM, t0 = rs_wall_seconds();
     rs_modes *w = rs_modes_alloc(m, &s, NULL, d);
-    double t_alloc = now() - t0;
+    double t_alloc = rs_wall_seconds() - t0;
     rs_mode md[MODES_COUNT];
     printf("\nmodes (ARPACK shift-invert on CHOLMOD), shipped inner helix, %d dofs (%d free), %d modes:\n", m->n_dof,
            w ? rs_modes_free_dofs(w) : 0, MODES_COUNT);
     if (!w) status = RS_ERR_NUMERIC;
     for (int coriolis = 0; coriolis < 2 && status == RS_OK; coriolis++) {
         for (int r = 0; r < repeats && status == RS_OK; r++) {
-            t0 = now();
+            t0 = rs_wall_seconds();
             status = rs_modes_solve(w, omega, MODES_COUNT, coriolis, md, NULL);
-            t[r] = now() - t0;
+            t[r] = rs_wall_seconds() - t0;
         }
         sort(t, repeats);
         if (status == RS_OK)
@@ -75,9 +68,9 @@ int rs_cli_bench_modes(int quick, rs_diag *d)
         int reps = nonlinear ? 1 : (quick ? 1 : 3);
         for (int r = 0; r < reps && status == RS_OK; r++) {
             rs_campbell cb;
-            t0 = now();
+            t0 = rs_wall_seconds();
             status = rs_campbell_run(m, &s, nonlinear, 0, MODES_COUNT, CAMPBELL_SPEEDS, speeds, 0.0, &cb, d);
-            t[r] = now() - t0;
+            t[r] = rs_wall_seconds() - t0;
             if (status == RS_OK) rs_campbell_free(&cb);
         }
         sort(t, reps);

@@ -4,24 +4,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
-static double cpu_now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* The shipped study, from the working folder or the source tree. */
 static const char *study_case(void)
@@ -41,10 +28,10 @@ static int time_samples(const rs_trip_case *base, const rs_trip_source *src, con
     double *y = malloc((size_t)plan->n_samples * sizeof *y);
     int status = s && y ? RS_OK : RS_ERR_NOMEM;
     long failed;
-    double t0 = now(), c0 = cpu_now();
+    double t0 = rs_wall_seconds(), c0 = rs_cpu_seconds();
     if (status == RS_OK) status = rs_cli_study_samples(s, plan, 0, plan->n_samples, 0, 1, y, NULL, &failed, d);
-    *wall = now() - t0;
-    *cpu = cpu_now() - c0;
+    *wall = rs_wall_seconds() - t0;
+    *cpu = rs_cpu_seconds() - c0;
     *sum = 0;
     for (long i = 0; status == RS_OK && i < plan->n_samples; i++) *sum += isfinite(y[i]) ? y[i] : 0;
     free(y);

@@ -18,12 +18,6 @@
 #define SWEEP_SPEEDS 100
 #define SWEEP_OFFSETS 10
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static double max_rss_mb(void)
 {
@@ -66,11 +60,11 @@ typedef struct bench_row {
 static int bench_size(int per_coil, double n_active, bench_row *row, rs_diag *d)
 {
     rs_spring s = bench_spring(n_active);
-    double t0 = now();
+    double t0 = rs_wall_seconds();
     rs_mesh *mesh = rs_mesh_helix(&s, per_coil, d);
     rs_model *m = mesh ? rs_model_build_helix(&s, mesh, d) : NULL;
     rs_solver *sol = m ? rs_solver_alloc(m->K, m->G, m->fixed, m->n_fixed, d) : NULL;
-    double t1 = now();
+    double t1 = rs_wall_seconds();
     int status = sol ? RS_OK : RS_ERR_NOMEM;
     size_t n = m ? (size_t)m->n_dof : 0;
     double *f = NULL, *x0 = NULL, *u = NULL, *ufix = NULL;
@@ -86,14 +80,14 @@ static int bench_size(int per_coil, double n_active, bench_row *row, rs_diag *d)
     }
     double t2 = t1, t3 = t1, t4 = t1;
     if (status == RS_OK) status = rs_solver_analyze(sol);
-    t2 = now();
+    t2 = rs_wall_seconds();
     long faults = rs_solve_minor_faults();
     if (status == RS_OK) status = rs_solver_factorize(sol, 0.0);
-    t3 = now();
+    t3 = rs_wall_seconds();
     row->factor_faults = rs_solve_minor_faults() - faults;
     /* once more on the same memory: what every Newton iteration and speed of a sweep does */
     if (status == RS_OK) status = rs_solver_factorize(sol, 0.0);
-    row->t_refactor = now() - t3;
+    row->t_refactor = rs_wall_seconds() - t3;
     double t_factor = t3 - t2;
     if (status == RS_OK) {
         /* 10 load cases: the centrifugal load shapes G x0 at 10 offsets, each
@@ -108,10 +102,10 @@ static int bench_size(int per_coil, double n_active, bench_row *row, rs_diag *d)
          * then time a solve on workspaces already in memory (the first
          * touch of 4 x 80 MB of fresh pages at 1M dofs is the kernel's) */
         status = rs_solver_solve(sol, BENCH_RHS, f, ufix, u, NULL);
-        t3 = now(); /* the load set-up is not the solve */
+        t3 = rs_wall_seconds(); /* the load set-up is not the solve */
         if (status == RS_OK) status = rs_solver_solve(sol, BENCH_RHS, f, ufix, u, NULL);
     }
-    t4 = now();
+    t4 = rs_wall_seconds();
     if (status == RS_OK)
         status = rs_solve_bare_cholmod(m->K, m->fixed, m->n_fixed, BENCH_RHS, &row->bare, d);
     if (status == RS_OK) {
@@ -155,9 +149,9 @@ static int bench_sweep(int per_coil, rs_sweep_method method, int repeats, int *n
     rs_sweep_options_default(&o);
     o.method = method;
     for (int r = 0; status == RS_OK && r < repeats; r++) {
-        double t0 = now();
+        double t0 = rs_wall_seconds();
         status = rs_model_sweep_opt(m, &o, SWEEP_SPEEDS, omega, SWEEP_OFFSETS, z_a, out, NULL, NULL, d);
-        t[r] = now() - t0;
+        t[r] = rs_wall_seconds() - t0;
     }
     if (status == RS_OK) {
         for (int i = 1; i < repeats; i++) /* insertion sort */
@@ -197,9 +191,9 @@ static int bench_nonlinear(int predictor, int threads, int repeats, double *best
     o.threads = threads;
     *best = HUGE_VAL;
     for (int r = 0; status == RS_OK && r < repeats; r++) {
-        double t0 = now();
+        double t0 = rs_wall_seconds();
         status = rs_model_sweep_nonlinear_opt(m, &s, &o, SWEEP_SPEEDS, omega, SWEEP_OFFSETS, z_a, out, d);
-        *best = fmin(*best, now() - t0);
+        *best = fmin(*best, rs_wall_seconds() - t0);
         *iterations = stats.iterations;
     }
     free(out);
@@ -225,9 +219,9 @@ static int bench_curve(int predictor, int threads, double *t, rs_diag *d)
     rs_nl_options_default(&o);
     o.predictor = predictor;
     o.threads = threads;
-    double t0 = now();
+    double t0 = rs_wall_seconds();
     if (status == RS_OK) status = rs_curve_generate_opt(m, &s, &o, c, NULL, NULL, d);
-    *t = now() - t0;
+    *t = rs_wall_seconds() - t0;
     rs_curve_free(c);
     rs_model_free(m);
     rs_mesh_free(mesh);

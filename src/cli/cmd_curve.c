@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -108,11 +107,6 @@ static int unknown_spring(const rs_trip_case *tc, const char *name, rs_diag *d) 
     return rs_cli_usage_error(d, CMD, "--spring: no spring \"%s\" in %s (springs: %s)", name, tc->path, list);
 }
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Progress of the table on stderr: points done, rate and time left; on a
  * terminal one line rewritten in place, with --progress elsewhere a line
@@ -129,7 +123,7 @@ static void show_progress(void *ctx, int done, int total)
 {
     curve_progress *p = ctx;
     if (!p->tty && !p->forced) return;
-    double t = now(), elapsed = t - p->t0;
+    double t = rs_wall_seconds(), elapsed = t - p->t0;
     if (done < total && t - p->last < (p->tty ? 0.25 : 5.0)) return;
     p->last = t;
     long points = (long)done * p->per_step, all = (long)total * p->per_step;
@@ -246,10 +240,10 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d) {
         status = d->n_errors ? RS_ERR_INPUT : RS_ERR_NOMEM;
         goto done;
     }
-    double t0 = now(), omega_c_fe;
+    double t0 = rs_wall_seconds(), omega_c_fe;
     status = rs_model_critical_speed(m, rs_spring_critical_speed(s), &omega_c_fe, d);
     if (status != RS_OK) goto done;
-    double t_crit = now() - t0;
+    double t_crit = rs_wall_seconds() - t0;
     /* the top speed: asked for, else the case's end speed + 5 %, else
      * 2 x the start speed + 5 %, and never past TOP_FRACTION omega_c (FE) */
     double top;
@@ -312,12 +306,12 @@ int rs_cmd_curve(int argc, char **argv, rs_diag *d) {
            z_lo * 1e3, z_hi * 1e3, z_rest * 1e3, z_travel * 1e3);
     fflush(stdout);
 
-    t0 = now();
+    t0 = rs_wall_seconds();
     int nonlinear = !strcmp(a.model, "helix") && !a.linear;
     if (nonlinear) printf("  nonlinear       corotational helix, Newton per point (--linear: the linear helix)\n");
     curve_progress prog = {isatty(2), a.progress, a.n_pos, t0, t0};
     status = rs_curve_generate(m, nonlinear ? s : NULL, c, show_progress, &prog, d);
-    double t_gen = now() - t0;
+    double t_gen = rs_wall_seconds() - t0;
     if (status != RS_OK) goto done;
     status = rs_curve_write(c, a.out, d);
     if (status != RS_OK) goto done;

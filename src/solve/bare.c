@@ -2,18 +2,11 @@
 /* SPDX-License-Identifier: MIT */
 #include <stdlib.h>
 #include <sys/resource.h>
-#include <time.h>
 
 #include <cholmod.h>
 
 #include "rs_solve.h"
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 long rs_solve_minor_faults(void)
 {
@@ -63,19 +56,19 @@ int rs_solve_bare_cholmod(const rs_triplet *K, const int *fixed, int n_fixed, in
     }
     if (status == RS_OK) {
         long f0 = rs_solve_minor_faults();
-        double t0 = now();
+        double t0 = rs_wall_seconds();
         int ok = cholmod_factorize(a, l, &c) && c.status == CHOLMOD_OK;
-        double tf = now();
+        double tf = rs_wall_seconds();
         times->factor_faults = rs_solve_minor_faults() - f0;
         /* one solve untimed: the timed one then runs on memory already
          * touched, as rotspring bench times rs_solver_solve */
         x = ok ? cholmod_solve(CHOLMOD_A, l, b, &c) : NULL;
         cholmod_free_dense(&x, &c);
-        double t1 = now();
+        double t1 = rs_wall_seconds();
         x = ok ? cholmod_solve(CHOLMOD_A, l, b, &c) : NULL;
-        double t2 = now();
+        double t2 = rs_wall_seconds();
         ok = ok && cholmod_factorize(a, l, &c) && c.status == CHOLMOD_OK; /* again, on touched memory */
-        times->refactor = now() - t2;
+        times->refactor = rs_wall_seconds() - t2;
         times->factor = tf - t0;
         times->solve = t2 - t1;
         if (!ok) cholmod_free_dense(&x, &c);

@@ -603,12 +603,6 @@ fail:
 
 /* ---- the run ------------------------------------------------------------------ */
 
-static double wall_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* CVODE's root finder cannot see a function that starts at exactly 0 and
  * goes negative (it is inactive until nonzero); catch such a crossing at a
@@ -675,7 +669,7 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
 {
     const rs_trip_params *p = &T->p;
     double *yv = N_VGetArrayPointer(T->y);
-    double t = 0.0, t_prev = 0.0, wall0 = wall_seconds();
+    double t = 0.0, t_prev = 0.0, wall0 = rs_wall_seconds();
     long long k_out = 1; /* next output row at k_out dt_out: no sum that rounding can stall */
     int st, ev = RS_TRIP_EV_START;
     result_reset(r);
@@ -816,11 +810,11 @@ int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
             goto done;
         }
         if (r->n_steps >= p->max_steps || r->n_events >= p->max_events ||
-            wall_seconds() - wall0 > p->max_wall) {
+            rs_wall_seconds() - wall0 > p->max_wall) {
             rs_diag_error(T->d, NULL, 0, "trip",
                           "run guard reached at t = %.6g s (%.6g rpm): %ld steps, %ld events, "
                           "%.3g s wall clock",
-                          t, RPM(speed_at(T, t)), r->n_steps, r->n_events, wall_seconds() - wall0);
+                          t, RPM(speed_at(T, t)), r->n_steps, r->n_events, rs_wall_seconds() - wall0);
             push(T, traj, t, yv, RS_TRIP_EV_END);
             st = RS_ERR_NUMERIC;
             goto done;

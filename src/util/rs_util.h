@@ -194,4 +194,9 @@ int rs_edit_distance(const char *a, const char *b);
 /* Format x with %.17g into buf (round-trips); "" when x is not finite. */
 const char *rs_fmt_g17(char *buf, size_t len, double x);
 
+/* Seconds of a monotonic wall clock, and of this process's CPU time (all threads),
+ * from clock_gettime: differences of two calls time a piece of work. */
+double rs_wall_seconds(void);
+double rs_cpu_seconds(void);
+
 #endif /* RS_UTIL_H */
