@@ -1,11 +1,9 @@
 /* cmd_ccx.c: rotspring export ccx (CalculiX decks of a case's helix) and compare ccx (rotspring against ccx) */
 /* SPDX-License-Identifier: MIT */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "cli.h"
 #include "rs_case.h"
@@ -30,7 +28,7 @@ static rs_mesh *case_mesh(const rs_case *c, int per_coil, int *status, rs_diag *
 }
 
 typedef struct ccx_args {
-    const char *case_path, *dir, *csv, *plot;
+    const char *case_path, *dir, *csv, *plot, *spring;
     int per_coil;
 } ccx_args;
 
@@ -42,15 +40,18 @@ static int parse_args(const char *cmd, int argc, char **argv, int need_o, ccx_ar
     else return rs_cli_usage_error(d, cmd, "expects \"ccx\" first (the only format): %s ccx CASE ...", cmd);
     for (int i = first; i < argc; i++) {
         const char *arg = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
-        int takes = !strcmp(arg, "-o") || !strcmp(arg, "--per-coil") || !strcmp(arg, "--csv") || !strcmp(arg, "--plot");
+        int takes = !strcmp(arg, "-o") || !strcmp(arg, "--per-coil") || !strcmp(arg, "--csv") || !strcmp(arg, "--plot") ||
+                    !strcmp(arg, "--spring");
         if (takes) {
             if (!val) return rs_cli_usage_error(d, cmd, "%s needs a value", arg);
             i++;
             if (!strcmp(arg, "-o") && need_o) a->dir = val;
             else if (!strcmp(arg, "--csv") && !need_o) a->csv = val;
             else if (!strcmp(arg, "--plot") && !need_o) a->plot = val;
+            else if (!strcmp(arg, "--spring")) a->spring = val;
             else if (!strcmp(arg, "--per-coil")) {
-                if (rs_cli_parse_int(d, cmd, "--per-coil", val, RS_MESH_PER_COIL_MIN, 100000, &a->per_coil) != RS_OK)
+                if (rs_cli_parse_int(d, cmd, "--per-coil", val, RS_MESH_PER_COIL_MIN, RS_MESH_PER_COIL_MAX,
+                                     &a->per_coil) != RS_OK)
                     return RS_ERR_USAGE;
             } else
                 return rs_cli_usage_error(d, cmd, "unknown option \"%s\"", arg);
@@ -66,6 +67,10 @@ static int parse_args(const char *cmd, int argc, char **argv, int need_o, ccx_ar
     }
     if (!a->case_path) return rs_cli_usage_error(d, cmd, "missing CASE file");
     if (!a->dir) return rs_cli_usage_error(d, cmd, need_o ? "missing -o DIR" : "missing DIR (the folder of the ccx results)");
+    if (need_o && rs_outfile_is_stdout(a->dir))
+        return rs_cli_usage_error(d, cmd, "-o names a folder for the decks; '-' (standard output) cannot hold them");
+    if (a->plot && !rs_plot_terminal(a->plot))
+        return rs_cli_usage_error(d, cmd, "--plot expects a .png, .svg or .pdf file (got \"%s\")", a->plot);
     return RS_OK;
 }
 
@@ -74,13 +79,23 @@ int rs_cmd_export(int argc, char **argv, rs_diag *d)
     ccx_args a;
     int status = parse_args("export", argc, argv, 1, &a, d);
     if (status != RS_OK) return status;
-    if (mkdir(a.dir, 0777) != 0 && errno != EEXIST) {
-        rs_diag_error(d, a.dir, 0, NULL, "cannot create the folder: %s", strerror(errno));
-        return RS_ERR_IO;
-    }
     rs_case c;
-    status = rs_case_load(a.case_path, &c, d);
+    status = rs_cli_load_spring_case("export", a.case_path, a.spring, &c, d);
     if (status != RS_OK) return status;
+    /* a deck may not land on an input (DIR and missing parents are made by the first deck) */
+    rs_cli_io io;
+    memset(&io, 0, sizeof io);
+    rs_cli_io_case_inputs(&io, &c);
+    for (int j = 0; j < c.n_offsets; j++) {
+        char job[128], path[4200];
+        rs_export_ccx_job(&c.spring, j, job, sizeof job);
+        snprintf(path, sizeof path, "%s/%s.inp", a.dir, job);
+        rs_cli_io_output(&io, "-o (a deck)", path);
+    }
+    if ((status = rs_cli_io_check(&io, d)) != RS_OK) {
+        rs_case_free(&c);
+        return status;
+    }
     if (c.spring.ends == RS_ENDS_OPEN) {
         rs_diag_error(d, c.path, 0, "spring.ends",
                       "\"open\" seats each wire tip on one node with its rotations held; ccx cannot hold a "
@@ -186,8 +201,24 @@ int rs_cmd_compare(int argc, char **argv, rs_diag *d)
     int status = parse_args("compare", argc, argv, 0, &a, d);
     if (status != RS_OK) return status;
     rs_case c;
-    status = rs_case_load(a.case_path, &c, d);
+    status = rs_cli_load_spring_case("compare", a.case_path, a.spring, &c, d);
     if (status != RS_OK) return status;
+    /* before any work: no output onto the case, its mesh or ccx's results */
+    rs_cli_io io;
+    memset(&io, 0, sizeof io);
+    rs_cli_io_case_inputs(&io, &c);
+    for (int j = 0; j < c.n_offsets; j++) {
+        char job[128], path[4200];
+        rs_export_ccx_job(&c.spring, j, job, sizeof job);
+        snprintf(path, sizeof path, "%s/%s.dat", a.dir, job);
+        rs_cli_io_input(&io, "ccx results", path);
+    }
+    rs_cli_io_output(&io, "--csv", a.csv);
+    rs_cli_io_figure(&io, "--plot", a.plot);
+    if ((status = rs_cli_io_check(&io, d)) != RS_OK) {
+        rs_case_free(&c);
+        return status;
+    }
     rs_mesh *mesh = case_mesh(&c, a.per_coil, &status, d);
     rs_model *m = mesh ? rs_model_build_helix(&c.spring, mesh, d) : NULL;
     int ns = c.n_speeds, no = c.n_offsets;
@@ -240,11 +271,11 @@ int rs_cmd_compare(int argc, char **argv, rs_diag *d)
     }
     if (status == RS_OK && a.csv) {
         status = write_csv(a.csv, rows, ns * no, d);
-        if (status == RS_OK) printf("written to %s\n", a.csv);
+        if (status == RS_OK) fprintf(stderr, "CSV written to %s\n", rs_cli_out_name(a.csv));
     }
     if (status == RS_OK && a.plot) {
         status = write_plot(a.plot, &c, rows, d);
-        if (status == RS_OK) printf("figure %s (data and script beside it)\n", a.plot);
+        if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }
     free(rows), free(pts), free(ca), free(ch);
     rs_model_free(m);

@@ -38,10 +38,10 @@ static const cli_command commands[] = {
      "mesh CASE [--spring NAME] [-o FILE.msh] [--per-coil N]\n"
      "                 the wire centreline of the case's spring (Gmsh MSH 4.1)\n"},
     {"export", rs_cmd_export,
-     "export ccx CASE -o DIR [--per-coil N]\n"
+     "export ccx CASE [--spring NAME] -o DIR [--per-coil N]\n"
      "                 CalculiX (ccx 2.x) decks of the case's helix, one per adjusting-end offset\n"},
     {"compare", rs_cmd_compare,
-     "compare ccx CASE DIR [--csv FILE.csv] [--plot FILE.png] [--per-coil N]\n"
+     "compare ccx CASE DIR [--spring NAME] [--csv FILE.csv] [--plot FILE.png|.svg|.pdf] [--per-coil N]\n"
      "                 rotspring's nonlinear helix against ccx's results in DIR, point by point\n"},
     {"curve", rs_cmd_curve,
      "curve CASE --spring NAME -o|--output FILE.csv [--model bar|helix] [--elements N] [--speeds N]\n"
