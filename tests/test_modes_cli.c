@@ -113,6 +113,40 @@ START_TEST(usage_errors)
 }
 END_TEST
 
+/* A trip case: one usage line naming its springs without --spring; with it, the spring at its
+ * inward seat in the bolt (z_a = 6 mm for "inner", cases/trip.cfg). An offset beyond the case
+ * file's limit for a seat position (10 m) is refused, as in verify --vtk-offset. */
+START_TEST(trip_case_and_offset_limit)
+{
+    const char *trip = rs_test_source_path("cases/trip.cfg");
+    const char *bare[] = {"modes", trip, "--count", "1", NULL};
+    char *out = NULL, *err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(bare, NULL, &err), 2);
+    ck_assert_msg(strstr(err, "is a trip case: give --spring NAME (springs: \"inner\", \"outer\")") != NULL, "%s", err);
+    ck_assert_msg(strchr(err, '\n') == err + strlen(err) - 1, "more than one line: %s", err);
+    free(err);
+    const char *named[] = {"modes", trip, "--spring", "inner", "--model", "chain", "--count", "1", NULL};
+    ck_assert_int_eq(rs_test_run_cli(named, &out, NULL), 0);
+    ck_assert_msg(strstr(out, "spring \"inner\", chain model, z_a = 6 mm") != NULL, "%s", out);
+    free(out);
+    const char *far[] = {"modes", rs_test_source_path("cases/inner.cfg"), "--offset", "1000", NULL};
+    err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(far, NULL, &err), 2);
+    ck_assert_msg(strstr(err, "--offset: 1000 m is not plausible for a seat position (expected -10 to 10 m)") != NULL,
+                  "%s", err);
+    free(err);
+    char vtu[600];
+    snprintf(vtu, sizeof vtu, "%s/far.vtu", rs_test_tmpdir());
+    const char *vtk[] = {"verify", rs_test_source_path("cases/inner.cfg"), "--model", "helix", "--linear", "--vtk",
+                         vtu, "--vtk-offset", "1e3", NULL};
+    err = NULL;
+    ck_assert_int_eq(rs_test_run_cli(vtk, NULL, &err), 2);
+    ck_assert_msg(strstr(err, "--vtk-offset: 1000 m is not plausible") != NULL, "%s", err);
+    ck_assert(!rs_test_exists(vtu));
+    free(err);
+}
+END_TEST
+
 static Suite *modes_cli_suite(void)
 {
     Suite *s = suite_create("modes_cli");
@@ -121,6 +155,7 @@ static Suite *modes_cli_suite(void)
     tcase_add_test(t, chain_csv);
     tcase_add_test(t, coriolis_named);
     tcase_add_test(t, usage_errors);
+    tcase_add_test(t, trip_case_and_offset_limit);
     suite_add_tcase(s, t);
     return s;
 }

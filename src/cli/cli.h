@@ -27,6 +27,10 @@ int rs_cli_usage_error(rs_diag *d, const char *command, const char *fmt, ...)
 /* Parse a positive integer option value; RS_OK or a usage error. */
 int rs_cli_parse_int(rs_diag *d, const char *command, const char *option, const char *text, int min,
                      int max, int *out);
+/* An adjusting-end offset option (--offset, --vtk-offset): a length, |z_a| <= 10 m
+ * as for rotation.adjusting_end_positions; RS_OK or a usage error. */
+#define RS_CLI_OFFSET_MAX 10.0
+int rs_cli_parse_offset(rs_diag *d, const char *command, const char *option, const char *text, double *z_a);
 /* A speed for a table column: "%14.4f", or "-" when it is not finite (never "nan"). */
 const char *rs_cli_cell(char *buf, size_t len, double v);
 /* Progress on stderr for long runs, only when stderr is a terminal. */

@@ -19,6 +19,7 @@ typedef struct {
     int coriolis;
     int nonlinear;      /* 1 --nonlinear, 0 --linear, -1 the case's fe.nonlinear */
     const char *csv, *plot;
+    const char *spring; /* a trip case's spring */
 } modes_args;
 
 static int parse_args(int argc, char **argv, modes_args *a, rs_diag *d)
@@ -33,13 +34,14 @@ static int parse_args(int argc, char **argv, modes_args *a, rs_diag *d)
         } else if (!strcmp(arg, "--nonlinear") || !strcmp(arg, "--linear")) {
             a->nonlinear = !strcmp(arg, "--nonlinear");
         } else if (!strcmp(arg, "--model") || !strcmp(arg, "--count") || !strcmp(arg, "--offset") ||
-                   !strcmp(arg, "--csv") || !strcmp(arg, "--plot")) {
+                   !strcmp(arg, "--csv") || !strcmp(arg, "--plot") || !strcmp(arg, "--spring")) {
             if (!val) return rs_cli_usage_error(d, "modes", "%s needs a value", arg);
             i++;
             if (!strcmp(arg, "--model")) a->model = val;
             if (!strcmp(arg, "--offset")) a->offset = val;
             if (!strcmp(arg, "--csv")) a->csv = val;
             if (!strcmp(arg, "--plot")) a->plot = val;
+            if (!strcmp(arg, "--spring")) a->spring = val;
             if (!strcmp(arg, "--count") && rs_cli_parse_int(d, "modes", "--count", val, 1, 200, &a->count) != RS_OK)
                 return RS_ERR_USAGE;
         } else if (arg[0] == '-' && arg[1]) {
@@ -125,19 +127,18 @@ int rs_cmd_modes(int argc, char **argv, rs_diag *d)
     int status = parse_args(argc, argv, &a, d);
     if (status != RS_OK) return status;
     rs_case c;
-    status = rs_case_load(a.case_path, &c, d);
+    status = rs_cli_load_spring_case("modes", a.case_path, a.spring, &c, d);
     if (status != RS_OK) return status;
     rs_model_kind kind = !a.model ? c.fe.model
                          : !strcmp(a.model, "chain") ? RS_MODEL_CHAIN
                          : !strcmp(a.model, "bar") ? RS_MODEL_BAR : RS_MODEL_HELIX;
     int nonlinear = kind == RS_MODEL_HELIX && (a.nonlinear >= 0 ? a.nonlinear : c.fe.nonlinear);
     double z_a = c.offsets[0];
-    char why[256];
     if (a.nonlinear == 1 && kind != RS_MODEL_HELIX) {
         rs_diag_error(d, c.path, 0, "--nonlinear", "applies to the helix model only (add --model helix)");
         status = RS_ERR_USAGE;
-    } else if (a.offset && rs_unit_parse(a.offset, RS_DIM_LENGTH, &z_a, why, sizeof why) != RS_OK) {
-        status = rs_cli_usage_error(d, "modes", "--offset: %s (got \"%s\")", why, a.offset);
+    } else if (a.offset) {
+        status = rs_cli_parse_offset(d, "modes", "--offset", a.offset, &z_a);
     }
     if (status == RS_OK) { /* outputs never overwrite an input or each other (io_check.c) */
         rs_cli_io io;

@@ -81,8 +81,8 @@ static int vtk_point(verify_args *a, const rs_case *c, rs_diag *d)
     char why[256];
     if (a->vtk_speed && rs_unit_parse(a->vtk_speed, RS_DIM_ANGULAR_SPEED, &omega, why, sizeof why) != RS_OK)
         return rs_cli_usage_error(d, "verify", "--vtk-speed: %s (got \"%s\")", why, a->vtk_speed);
-    if (a->vtk_offset && rs_unit_parse(a->vtk_offset, RS_DIM_LENGTH, &z_a, why, sizeof why) != RS_OK)
-        return rs_cli_usage_error(d, "verify", "--vtk-offset: %s (got \"%s\")", why, a->vtk_offset);
+    if (a->vtk_offset && rs_cli_parse_offset(d, "verify", "--vtk-offset", a->vtk_offset, &z_a) != RS_OK)
+        return RS_ERR_USAGE;
     if (omega < 0)
         return rs_cli_usage_error(d, "verify", "--vtk-speed must not be negative (got \"%s\")", a->vtk_speed);
     if (omega >= wc) {

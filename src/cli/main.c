@@ -62,7 +62,7 @@ static const cli_command commands[] = {
      "adjust CASE [--target SPEED] [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against the adjusting-bushing setting (turns)\n"},
     {"modes", rs_cmd_modes,
-     "modes CASE [--model chain|bar|helix] [--count N] [--offset Z] [--coriolis]\n"
+     "modes CASE [--spring NAME] [--model chain|bar|helix] [--count N] [--offset Z] [--coriolis]\n"
      "             [--linear|--nonlinear] [--csv FILE] [--plot FILE.png|.svg|.pdf]\n"
      "                 natural frequencies in the rotating frame at every case speed, engine-order\n"
      "                 crossings (modes.orders), Campbell diagram, axial and lateral critical speeds\n"},
@@ -134,6 +134,17 @@ int rs_cli_parse_int(rs_diag *d, const char *command, const char *option, const 
         return rs_cli_usage_error(d, command, "%s expects a whole number from %d to %d (got \"%s\")", option,
                                   min, max, text ? text : "");
     *out = (int)v;
+    return RS_OK;
+}
+
+int rs_cli_parse_offset(rs_diag *d, const char *command, const char *option, const char *text, double *z_a)
+{
+    char why[256];
+    if (rs_unit_parse(text, RS_DIM_LENGTH, z_a, why, sizeof why) != RS_OK)
+        return rs_cli_usage_error(d, command, "%s: %s (got \"%s\")", option, why, text);
+    if (fabs(*z_a) > RS_CLI_OFFSET_MAX) /* the case's limit for a seat position (case/cfg.c) */
+        return rs_cli_usage_error(d, command, "%s: %g m is not plausible for a seat position (expected %g to %g m) "
+                                  "(got \"%s\")", option, *z_a, -RS_CLI_OFFSET_MAX, RS_CLI_OFFSET_MAX, text);
     return RS_OK;
 }
 
