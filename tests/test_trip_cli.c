@@ -175,7 +175,20 @@ START_TEST(rundown_refusals)
     const char *hard[] = {"trip", stuck, "--rundown", NULL};
     err = NULL;
     ck_assert_int_eq(rs_test_run_cli(hard, NULL, &err), 5);
-    ck_assert_ptr_nonnull(strstr(err, "did not reset on the run-down: not back on their seats by standstill"));
+    snprintf(want, sizeof want, "%s:22: error: spindle.deceleration: the plungers did not reset on the run-down: "
+             "not back on their seats by standstill", stuck);
+    ck_assert_msg(strstr(err, want), "got %s", err);
+    /* one refusal, one error line: the balance held at standstill is a '-' in the table, not an error */
+    const char *first_error = strstr(err, "error:");
+    ck_assert_msg(!strstr(first_error + 1, "error:"), "more than one error line: %s", err);
+    free(err);
+    /* the echo of the case shows the deceleration it understood */
+    err = NULL;
+    slow = with_spindle("slow.cfg", "spindle = { start = \"3000 rpm\"; acceleration = \"20 rad/s^2\"; "
+                                    "deceleration = \"60 rpm/s\"; };\n");
+    const char *echo[] = {"trip", slow, "--rundown", NULL};
+    ck_assert_int_eq(rs_test_run_cli(echo, NULL, &err), 0);
+    ck_assert_msg(strstr(err, "delta = 6.28319 rad/s^2 on the run-down (spindle.deceleration)"), "got %s", err);
     free(err);
 }
 END_TEST
@@ -199,7 +212,9 @@ START_TEST(no_trip_is_a_physics_refusal)
     const char *args[] = {"trip", cfg, NULL};
     char *err = NULL;
     ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 5);
-    ck_assert_ptr_nonnull(strstr(err, "did not trip"));
+    char want[700];
+    snprintf(want, sizeof want, "%s:22: error: spindle: the plungers did not trip", cfg);
+    ck_assert_msg(strstr(err, want), "got %s", err);
     free(err);
 }
 END_TEST

@@ -80,6 +80,7 @@ static int rundown(const rs_trip_case *tc, double decel, const rs_trip_static *s
 {
     int first = d->n;
     rs_trip_reset_statics(&tc->params, decel, rst, d);
+    rs_diag_demote(d, first); /* a balance held even at standstill is a '-' in the table, not an error */
     rs_trip_params down = tc->params;
     down.env.start_angle = rs_trip_shaft_angle(&tc->params, r->t_trip); /* the shaft turns on */
     int status = rs_trip_rundown_run(&down, r->omega_trip, decel, rd, traj, d);
@@ -88,7 +89,8 @@ static int rundown(const rs_trip_case *tc, double decel, const rs_trip_static *s
     rs_trip_print_reset(stdout, st, r, &v);
     if (rd->status != RS_OK) {
         /* exit 5 (a physics refusal): an error line, by the rule */
-        rs_diag_error(d, tc->path, 0, "spindle", "the plungers did not reset on the run-down: %s",
+        rs_diag_error(d, NULL, 0, tc->has_deceleration ? "spindle.deceleration" : "spindle.acceleration",
+                      "the plungers did not reset on the run-down: %s",
                       rd->status == RS_NO_TRIP ? "not back on their seats by standstill" : rs_strerror(rd->status));
         return RS_NO_TRIP;
     }
@@ -192,7 +194,7 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
                              a.method & RS_METHOD_DYNAMIC ? &r : NULL);
         if ((a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK)
             /* exit 5 (a physics refusal): an error line, by the rule */
-            rs_diag_error(d, tc.path, 0, "spindle", "the plungers did not trip: %s",
+            rs_diag_error(d, NULL, 0, "spindle", "the plungers did not trip: %s",
                             rs_trip_status_text(&tc.params, r.status));
         else if (a.rundown) {
             status = rundown(&tc, decel, &st, &r, &rst, &rd, (a.csv || a.plot) ? &traj_down : NULL, d);

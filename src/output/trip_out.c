@@ -31,6 +31,8 @@ void rs_trip_case_echo(FILE *f, const rs_trip_case *tc)
             tc->spring_model == RS_SPRINGS_STATIC   ? "static (k l, no rotation)"
             : tc->spring_model == RS_SPRINGS_CURVES ? "FE curves"
                                                     : "closed form (theory 2)");
+    if (tc->has_deceleration)
+        fprintf(f, "  spindle: delta = %.6g rad/s^2 on the run-down (spindle.deceleration)\n", tc->deceleration);
     if (tc->spring_model == RS_SPRINGS_CURVES) fprintf(f, "  curve tables (resolved against the case's folder): %s\n", tc->curves);
     rs_trip_print_environment(f, tc);
 }
