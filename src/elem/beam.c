@@ -7,6 +7,8 @@
 
 #define PI 3.14159265358979323846
 
+static double cowper_kappa(double poisson) { return 6.0 * (1.0 + poisson) / (7.0 + 6.0 * poisson); } /* (H6) */
+
 void rs_section_circle(double wire_d, double youngs, double poisson, double density, rs_section *sec) {
     double d2 = wire_d * wire_d;
     sec->youngs = youngs;
@@ -15,17 +17,21 @@ void rs_section_circle(double wire_d, double youngs, double poisson, double dens
     sec->area = PI * d2 / 4.0;
     sec->inertia = PI * d2 * d2 / 64.0;
     sec->polar = PI * d2 * d2 / 32.0;
-    sec->kappa = 6.0 * (1.0 + poisson) / (7.0 + 6.0 * poisson); /* (H6), Cowper */
+    sec->kappa = cowper_kappa(poisson);
     sec->torsion = sec->polar;
 }
 
 void rs_section_coiled_wire(double wire_d, double mean_d, double youngs, double poisson, double density,
                             rs_section *sec) {
     rs_section_circle(wire_d, youngs, poisson, density, sec);
-    double c = mean_d / wire_d;
+    sec->torsion = sec->polar / (1.0 - rs_section_coiled_wire_term(wire_d, mean_d, poisson));
+}
+
+double rs_section_coiled_wire_term(double wire_d, double mean_d, double poisson) {
     /* (H6c): the 3D rate of a coiled wire is the formula's times 1 + 3/(16 C^2),
      * the Timoshenko rod's (torsion + direct shear) times 1 + 1/(2 kappa C^2) */
-    sec->torsion = sec->polar / (1.0 - (3.0 / 16.0 + 0.5 / sec->kappa) / (c * c));
+    double c = mean_d / wire_d;
+    return (3.0 / 16.0 + 0.5 / cowper_kappa(poisson)) / (c * c);
 }
 
 double rs_beam_phi(const rs_section *sec, double length) {

@@ -35,6 +35,11 @@ void rs_section_circle(double wire_d, double youngs, double poisson, double dens
  * axial load; it is only part of the 3D effect for other loads (docs/helix.md 3). */
 void rs_section_coiled_wire(double wire_d, double mean_d, double youngs, double poisson, double density,
                             rs_section *sec);
+/* The (H6c) term (3/16 + 1/(2 kappa)) / C^2 of that correction; being first order in 1/C^2 it
+ * applies only while the term is below RS_COILED_WIRE_TERM_MAX (J_t at most doubled: the
+ * helix builder refuses tighter coils; steel reaches it only at C < 1.23). */
+#define RS_COILED_WIRE_TERM_MAX 0.5
+double rs_section_coiled_wire_term(double wire_d, double mean_d, double poisson);
 
 /* Shear-deformation parameter Phi = 12 E I / (kappa G A L^2) [-] (eq. H7). */
 double rs_beam_phi(const rs_section *sec, double length);

@@ -64,6 +64,15 @@ rs_model *rs_model_build_helix(const rs_spring *s, const struct rs_mesh *mesh, r
                       n_seated[RS_MESH_ADJUSTING_END] ? "striking" : "adjusting");
         return NULL;
     }
+    double term = rs_section_coiled_wire_term(s->wire_d, s->mean_d, s->poisson);
+    if (!(term < RS_COILED_WIRE_TERM_MAX)) {
+        rs_diag_error(d, NULL, 0, "spring.mean_diameter",
+                      "the helix's coiled-wire torsion constant (docs/helix.md 3, H6c) is a first-order correction "
+                      "in 1/C^2; at C = D/d = %.3g and nu = %g its term (3/16 + 1/(2 kappa))/C^2 is %.3g, not below "
+                      "%g: the helix model does not apply to so tight a coil",
+                      s->mean_d / s->wire_d, s->poisson, term, RS_COILED_WIRE_TERM_MAX);
+        return NULL;
+    }
     int per_node = SEAT_HOLDS_ROTATIONS ? 6 : 3;
     int n_fixed = per_node * (n_seated[RS_MESH_ADJUSTING_END] + n_seated[RS_MESH_STRIKING_END]);
     /* upper triangle of each 12 x 12 stiffness: 78 entries; G: 6 */
