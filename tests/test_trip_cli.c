@@ -193,6 +193,27 @@ START_TEST(rundown_refusals)
 }
 END_TEST
 
+/* A one-spring case given to trip, sweep, adjust or curve: one error line, not one per missing group. */
+START_TEST(spring_case_is_one_line)
+{
+    const char *cfg = rs_test_source_path("tests/data/bad_trip_spring_case.cfg");
+    const char *trip[] = {"trip", cfg, NULL};
+    const char *sweep[] = {"sweep", cfg, "--set", "spindle.acceleration=5:10:2", NULL};
+    const char *adjust[] = {"adjust", cfg, NULL};
+    char csv[600];
+    snprintf(csv, sizeof csv, "%s/c.csv", rs_test_tmpdir());
+    const char *curve[] = {"curve", cfg, "--spring", "inner", "-o", csv, NULL};
+    const char *const *runs[] = {trip, sweep, adjust, curve};
+    for (int i = 0; i < 4; i++) {
+        char *err = NULL;
+        ck_assert_int_eq(rs_test_run_cli(runs[i], NULL, &err), 1);
+        ck_assert_msg(strstr(err, ":4: error: spring: this is a spring case (one spring)") != NULL, "%s", err);
+        ck_assert_msg(strchr(err, '\n') == err + strlen(err) - 1, "%s: more than one line: %s", runs[i][0], err);
+        free(err);
+    }
+}
+END_TEST
+
 START_TEST(no_trip_is_a_physics_refusal)
 {
     const char *dir = rs_test_tmpdir();
@@ -709,6 +730,7 @@ int main(void)
     tcase_add_test(tc, rundown_shipped_case);
     tcase_add_test(tc, rundown_refusals);
     tcase_add_test(tc, no_trip_is_a_physics_refusal);
+    tcase_add_test(tc, spring_case_is_one_line);
     tcase_add_test(tc, sweep_trends);
     tcase_add_test(tc, sweep_bad_keys);
     tcase_add_test(tc, adjust_round_trip);

@@ -457,6 +457,12 @@ int rs_trip_case_load(const char *path, const rs_case_override *ov, int n_ov, rs
     int before = d->n_errors;
     for (int i = 0; i < n_ov; i++) apply_override(&r, &cfg, &ov[i]);
     const config_setting_t *root = config_root_setting(&cfg);
+    const config_setting_t *one = config_setting_get_member(root, "spring");
+    if (one && !config_setting_get_member(root, "springs"))
+        /* a spring case (verify, modes, info): say so once rather than list every missing group */
+        rs_diag_error(d, RS_CFG_AT(&r, one), "spring",
+                      "this is a spring case (one spring); a trip case has springs = ( {...}, {...} ), "
+                      "inner_plunger, outer_plunger and spindle (README, Trip cases)");
     if (d->n_errors == before) {
         rs_cfg_check_keys(&r, root, "", top_keys);
         int springs_ok = read_springs(&r, root, tc) == RS_OK;
