@@ -25,6 +25,10 @@ for s in inner outer; do
   $R modes docs/figures/${s}_campbell_wide.cfg --model helix --linear --coriolis --plot docs/figures/${s}_campbell_wide.png > /dev/null
 done
 
+# 3c. the tolerance study of docs/studies.md and README (10,000 samples, seed 1)
+$R tolerance cases/trip_tolerance.cfg --samples 10000 --plot docs/figures/tolerance_study.png | grep -E "Nominal|mean|standard|outside|R\^2"
+$R tolerance cases/trip_tolerance.cfg --samples 10000 --method dynamic | grep -E "Nominal|mean|standard|outside|R\^2"
+
 # 4. the end-form figure of docs/helix.md 1: the first 1.5 coils of the inner spring per form
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -11,7 +11,13 @@
 #define RS_TRIP_MAX_SPRINGS 8
 #define RS_TRIP_MAX_RUNS 1000 /* values of spindle.acceleration or adjustment.turns */
 
-typedef enum { RS_SPRINGS_CLOSED_FORM, RS_SPRINGS_STATIC, RS_SPRINGS_CURVES } rs_spring_model;
+typedef enum { RS_SPRINGS_CLOSED_FORM, RS_SPRINGS_STATIC, RS_SPRINGS_CURVES, RS_SPRINGS_FLEXIBLE } rs_spring_model;
+
+/* spring_model = "flexible" (docs/trip.md 14): bars per spring and damping
+ * ratio at the first surge mode (the limit is src/dyn's RS_DYN_MAX_ELEMENTS) */
+#define RS_TRIP_FLEX_DEFAULT_ELEMENTS 24
+#define RS_TRIP_FLEX_DEFAULT_DAMPING 0.005
+#define RS_TRIP_FLEX_MAX_ELEMENTS 4096
 
 /* One KEY=VALUE override applied to the case before it is validated
  * (rotspring sweep --set, rotspring adjust). VALUE is a number in SI or a
@@ -20,6 +26,22 @@ typedef struct rs_case_override {
     const char *key;   /* libconfig path, e.g. "springs.[0].rate", "spindle.acceleration" */
     const char *value; /* borrowed */
 } rs_case_override;
+
+/* One entry of a trip case's tolerances = ( { setting; plus_minus; distribution; }, ... )
+ * (rotspring tolerance, docs/studies.md): a numeric setting the case gives, varied about
+ * its value in the case.  normal: the band +-plus_minus is +-3 sigma; uniform: flat over it. */
+#define RS_TRIP_MAX_TOLERANCES 32
+typedef enum { RS_DIST_NORMAL, RS_DIST_UNIFORM } rs_distribution;
+typedef struct rs_tolerance {
+    char setting[128];      /* key as --set takes it: "springs.[0].wire_diameter" */
+    double nominal;         /* its value in the case [SI of dim] */
+    double plus_minus;      /* half band [SI of dim], > 0 */
+    rs_distribution distribution;
+    rs_dim dim;             /* the setting's dimension, from its value or plus_minus (RS_DIM_NONE: plain) */
+    char unit[32];          /* the unit plus_minus is written in, for tables ("" = SI) */
+    double unit_scale;      /* SI per that unit (1 for SI) */
+    int line;               /* line of the entry in the case */
+} rs_tolerance;
 
 typedef struct rs_trip_case {
     char path[4096];
@@ -38,6 +60,8 @@ typedef struct rs_trip_case {
     rs_spring_model spring_model;
     char included[4096];       /* files read through @include, resolved, comma-separated ("" none) */
     char curves[4096];         /* spring_model = "curves:FILE": FILE resolved */
+    int flexible_elements;     /* flexible.elements (spring_model = "flexible") */
+    double flexible_damping;   /* flexible.damping_ratio */
     int has_adjustment;
     double thread_pitch;       /* adjustment.thread_pitch [m] */
     int n_turns;
@@ -48,7 +72,35 @@ typedef struct rs_trip_case {
     double reference_temperature; /* environment.reference_temperature [K]; default 293.15 */
     double expansion_per_kelvin;  /* environment.expansion_per_kelvin [1/K]; 0 = none (the
                                      params' lengths are already expanded) */
+    /* the study's inputs (tolerance_cfg.c); other commands ignore them */
+    int n_tolerances;
+    rs_tolerance tolerances[RS_TRIP_MAX_TOLERANCES];
+    int has_acceptance;
+    double acceptance[2];         /* acceptance = [low, high] trip speed [rad/s] */
 } rs_trip_case;
+
+/* A trip case file checked and read into memory once, to be loaded many
+ * times with different overrides (one per Monte Carlo sample) without
+ * reading the file again.  The text is parsed afresh by each load. */
+typedef struct rs_trip_source {
+    char path[4096];
+    char *text;
+} rs_trip_source;
+/* RS_OK, or RS_ERR_INPUT / RS_ERR_NOMEM with "FILE:LINE: error:" messages in d. */
+int rs_trip_source_read(const char *path, rs_trip_source *src, rs_diag *d);
+void rs_trip_source_free(rs_trip_source *src); /* accepts a zeroed one */
+/* rs_trip_case_load from a source (tc copies what it keeps). */
+int rs_trip_case_load_source(const rs_trip_source *src, const rs_case_override *ov, int n_ov, rs_trip_case *tc,
+                             rs_diag *d);
+/* A source parsed once, for loads that override the same settings every time
+ * (the samples of a study; one per thread, not shared): each load applies the
+ * overrides to the parsed settings in place and reads them, without parsing
+ * the text again.  The loads leave tolerances and acceptance out (the study
+ * has them from its nominal load).  NULL (message in d) on failure. */
+typedef struct rs_trip_parsed rs_trip_parsed;
+rs_trip_parsed *rs_trip_parsed_new(const rs_trip_source *src, rs_diag *d);
+void rs_trip_parsed_free(rs_trip_parsed *p); /* accepts NULL */
+int rs_trip_case_load_parsed(rs_trip_parsed *p, const rs_case_override *ov, int n_ov, rs_trip_case *tc, rs_diag *d);
 
 /* Read path, apply the overrides (n may be 0), validate, fill tc.  Messages
  * "FILE:LINE: error: SETTING: ..." in d.  RS_OK or RS_ERR_INPUT (tc then holds

@@ -99,13 +99,14 @@ static int rundown(const rs_trip_case *tc, double decel, const rs_trip_static *s
 }
 
 /* Trip speed against spindle acceleration (Fig. 13b) for a case with several. */
-static int beta_table(const rs_trip_case *base, int method, const char *plot, rs_diag *d)
+static int beta_table(const rs_trip_case *base, const rs_cli_laws *laws, int method, const char *plot, rs_diag *d)
 {
-    int n = base->n_accel;
+    int n = base->n_accel, flex = base->spring_model == RS_SPRINGS_FLEXIBLE && (method & RS_METHOD_DYNAMIC);
     double *x = calloc((size_t)n, sizeof *x), *yp = calloc((size_t)n, sizeof *yp), *yd = calloc((size_t)n, sizeof *yd);
-    int status = (x && yp && yd) ? RS_OK : RS_ERR_NOMEM;
-    printf("\nTrip speed against spindle acceleration (Fig. 13b)\n  %14s %14s %14s\n", "beta rad/s^2",
-           "paper rpm", "dynamic rpm");
+    double *yf = calloc((size_t)n, sizeof *yf);
+    int status = (x && yp && yd && yf) ? RS_OK : RS_ERR_NOMEM;
+    printf("\nTrip speed against spindle acceleration (Fig. 13b)\n  %14s %14s %14s%s\n", "beta rad/s^2",
+           "paper rpm", "dynamic rpm", flex ? "   flexible rpm     difference" : "");
     for (int i = 0; i < n && status == RS_OK; i++) {
         rs_trip_case tc = *base;
         tc.params.beta = base->accel[i];
@@ -116,22 +117,37 @@ static int beta_table(const rs_trip_case *base, int method, const char *plot, rs
         x[i] = base->accel[i];
         yp[i] = e.status == RS_OK ? e.omega_trip / RS_RPM : NAN;
         yd[i] = r.status == RS_OK ? r.omega_trip / RS_RPM : NAN;
-        char c1[32], c2[32];
-        printf("  %14.6g %s %s\n", x[i], rs_cli_cell(c1, 32, yp[i]), rs_cli_cell(c2, 32, yd[i]));
+        yf[i] = NAN;
+        if (status == RS_OK && flex) {
+            rs_dyn_trip_result fr;
+            int fs = rs_cli_trip_flex(&tc, laws, &fr, d);
+            if (fs == RS_OK) yf[i] = fr.omega_trip / RS_RPM;
+            if (fs < 0 && fs != RS_ERR_NUMERIC) status = fs;
+            rs_dyn_trip_result_free(&fr);
+        }
+        char c1[32], c2[32], c3[32], c4[32];
+        if (flex)
+            printf("  %14.6g %s %s %s %s\n", x[i], rs_cli_cell(c1, 32, yp[i]), rs_cli_cell(c2, 32, yd[i]),
+                   rs_cli_cell(c3, 32, yf[i]), rs_cli_cell(c4, 32, yf[i] - yd[i]));
+        else
+            printf("  %14.6g %s %s\n", x[i], rs_cli_cell(c1, 32, yp[i]), rs_cli_cell(c2, 32, yd[i]));
     }
     if (status == RS_OK && plot) {
         char path[4200];
         beta_figure(path, sizeof path, plot);
-        rs_xy_series s[2] = {{"time-domain simulation", n, x, yd, NULL, 0},
-                             {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0}};
+        rs_xy_series s[3] = {{flex ? "time-domain simulation, quasi-static springs" : "time-domain simulation", n, x,
+                              yd, NULL, 0},
+                             {"paper's estimate (P41)", n, x, yp, "linespoints lw 2 dt 2 pt 4 ps 1", 0},
+                             {"time-domain simulation, flexible springs", n, x, yf, "linespoints lw 2 pt 6 ps 1.5", 0}};
         rs_xy_chart chart = {"Trip speed against spindle acceleration", "spindle acceleration β [rad/s²]",
-                             "trip speed [rpm]", NULL, "top left", 2, s, 0, NULL, 0, 0};
+                             "trip speed [rpm]", NULL, "top left", flex ? 3 : 2, s, 0, NULL, 0, 0};
         status = rs_plot_xy(path, &chart, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s\n", path);
     }
     free(x);
     free(yp);
     free(yd);
+    free(yf);
     return status;
 }
 
@@ -154,6 +170,16 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_cli_io_output(&io, "--csv", a.csv);
     rs_cli_io_output(&io, "--summary", a.summary);
     rs_cli_io_figure(&io, "--plot", a.plot);
+    int flexible = tc.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
+    char flex_csv[4200], flex_fig[4200];
+    if (flexible && a.csv) {
+        rs_cli_trip_flex_sibling(flex_csv, sizeof flex_csv, a.csv);
+        rs_cli_io_output(&io, "--csv (spring seat forces)", flex_csv);
+    }
+    if (flexible && a.plot) {
+        rs_cli_trip_flex_sibling(flex_fig, sizeof flex_fig, a.plot);
+        rs_cli_io_figure(&io, "--plot (spring seat forces)", flex_fig);
+    }
     char beta[4200], loop[4200];
     if (a.plot && tc.n_accel > 1) {
         beta_figure(beta, sizeof beta, a.plot);
@@ -184,14 +210,23 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_trip_static st;
     rs_trip_estimate e;
     rs_trip_result r;
+    rs_dyn_trip_result fr;
+    memset(&fr, 0, sizeof fr);
     if (status == RS_OK) {
         rs_trip_case_echo(stderr, &tc);
         status = rs_cli_trip_point(&tc, a.method, &st, &e, &r, (a.csv || a.plot) ? &traj : NULL, d);
+    }
+    if (status == RS_OK && flexible) {
+        int first = d->n;
+        int fs = rs_cli_trip_flex(&tc, &laws, &fr, d);
+        if (fs < 0 && fs != RS_ERR_NUMERIC) status = fs;
+        if (fs == RS_OK) rs_diag_demote(d, first);
     }
     if (status == RS_OK) {
         rs_trip_print_statics(stdout, &tc, &st);
         rs_trip_print_result(stdout, &tc.params, a.method & RS_METHOD_PAPER ? &e : NULL,
                              a.method & RS_METHOD_DYNAMIC ? &r : NULL);
+        if (flexible) rs_cli_trip_flex_print(stdout, &r, &fr);
         if ((a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK)
             /* exit 5 (a physics refusal): an error line, by the rule */
             rs_diag_error(d, NULL, 0, "spindle", "the plungers did not trip: %s",
@@ -203,8 +238,12 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
         }
     }
     if (status == RS_OK && a.summary) {
-        status = rs_trip_write_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL,
-                                       a.method & RS_METHOD_DYNAMIC ? &r : NULL, a.rundown ? &reset : NULL, d);
+        if (flexible)
+            status = rs_cli_trip_flex_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL, &r,
+                                              a.rundown ? &reset : NULL, &fr, d);
+        else
+            status = rs_trip_write_summary(a.summary, &tc, &st, a.method & RS_METHOD_PAPER ? &e : NULL,
+                                           a.method & RS_METHOD_DYNAMIC ? &r : NULL, a.rundown ? &reset : NULL, d);
         if (status == RS_OK) fprintf(stderr, "Summary written to %s\n", rs_cli_out_name(a.summary));
     }
     if (status == RS_OK && a.csv) {
@@ -216,14 +255,27 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
         status = rs_trip_plot_traj(a.plot, &tc, &r, &traj, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }
+    if (status == RS_OK && flexible && a.csv) {
+        status = rs_cli_trip_flex_csv(flex_csv, &fr, d);
+        if (status == RS_OK) fprintf(stderr, "Spring seat forces written to %s (%zu samples)\n", flex_csv, fr.n_samples);
+    }
+    if (status == RS_OK && flexible && a.plot) {
+        status = rs_cli_trip_flex_plot(flex_fig, &fr, d);
+        if (status == RS_OK) fprintf(stderr, "Figure written to %s (spring seat forces)\n", flex_fig);
+    }
     if (status == RS_OK && a.plot && have_reset) {
         status = rs_trip_plot_reset(loop, &tc, &st, &r, &traj, &reset, &traj_down, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", loop);
     }
-    if (status == RS_OK && tc.n_accel > 1) status = beta_table(&tc, a.method, a.plot, d);
+    if (status == RS_OK && tc.n_accel > 1) status = beta_table(&tc, &laws, a.method, a.plot, d);
     /* no trip (or a spring's critical speed) is a physics refusal: exit 5 */
     if (status == RS_OK && (a.method & RS_METHOD_DYNAMIC) && r.status != RS_OK) status = r.status;
     if (status == RS_OK && a.rundown && !have_reset) status = RS_NO_TRIP;
+    if (status == RS_OK && flexible && fr.status != RS_OK) {
+        rs_diag_error(d, tc.path, 0, "spring_model", "the flexible simulation did not trip: %s", rs_strerror(fr.status));
+        status = fr.status;
+    }
+    rs_dyn_trip_result_free(&fr);
     rs_trip_traj_free(&traj);
     rs_trip_traj_free(&traj_down);
     rs_cli_laws_free(&laws);

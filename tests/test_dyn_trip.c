@@ -1,0 +1,225 @@
+/* test_dyn_trip.c: the trip with flexible springs (src/dyn/trip_flex.c) against the quasi-static simulation */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "rs_dyn.h"
+#include "rs_formula.h"
+#include "rs_test.h"
+#include "rs_trip.h"
+
+static int verbose(void) { return getenv("RS_TEST_VERBOSE") != NULL; }
+
+/* quasi-static and flexible trip speeds of the design at beta [rad/s] */
+typedef struct pair {
+    double quasi, flex;
+    rs_dyn_trip_result r;
+} pair;
+
+static pair run_pair(rs_test_design *g, int elements, double zeta)
+{
+    pair out;
+    rs_diag *d = rs_diag_alloc();
+    rs_trip *t = rs_trip_alloc(&g->p, d);
+    ck_assert_ptr_nonnull(t);
+    rs_trip_result qr;
+    ck_assert_int_eq(rs_trip_run(t, &qr, NULL), RS_OK);
+    out.quasi = qr.omega_trip;
+    rs_dyn_flexible fx = {elements, zeta};
+    int st = rs_dyn_trip_run(rs_trip_get_params(t), &g->s1, &g->s2, &fx, &out.r, d);
+    if (st != RS_OK) rs_diag_print(d, stderr);
+    ck_assert_int_eq(st, RS_OK);
+    out.flex = out.r.omega_trip;
+    rs_trip_free(t);
+    rs_diag_free(d);
+    return out;
+}
+
+START_TEST(test_design_trip)
+{
+    rs_test_design g;
+    rs_test_design_init(&g, 20.0, 0);
+    clock_t c0 = clock();
+    pair a = run_pair(&g, 24, 0.005);
+    double cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    if (verbose())
+        printf("beta 20: quasi-static %.4f rpm, flexible %.4f rpm (%+.4f); surge %.1f / %.1f Hz; min seat "
+               "forces outer %.3f %.3f inner %.3f %.3f N; %ld steps %ld newton %ld setups; impacts %ld; %.2f s\n",
+               a.quasi / RS_RPM, a.flex / RS_RPM, (a.flex - a.quasi) / RS_RPM, a.r.surge_hz[0], a.r.surge_hz[1],
+               a.r.min_seat[0][0], a.r.min_seat[0][1], a.r.min_seat[1][0], a.r.min_seat[1][1], a.r.stats.steps,
+               a.r.stats.newton_iters, a.r.stats.lin_setups, a.r.n_impacts, cpu);
+    ck_assert(fabs(a.flex - a.quasi) < 2.0 * RS_RPM);
+    rs_dyn_trip_result_free(&a.r);
+}
+END_TEST
+
+/* beta -> 0: the flexible trip tends to the quasi-static trip speed (the
+ * static onset chain, docs/trip.md 5), and the lag grows with beta. */
+START_TEST(test_beta_to_zero)
+{
+    double betas[3] = {0.1, 1.0, 10.0}, gap[3];
+    for (int i = 0; i < 3; i++) {
+        rs_test_design g;
+        rs_test_design_init(&g, betas[i], 0);
+        g.p.omega_0 = 3290.0 * RS_RPM;
+        rs_diag *d = rs_diag_alloc();
+        rs_trip *t = rs_trip_alloc(&g.p, d);
+        ck_assert_ptr_nonnull(t);
+        double onset = rs_trip_get_static(t)->omega_trip;
+        rs_dyn_flexible fx = {16, 0.005};
+        rs_dyn_trip_result r;
+        ck_assert_int_eq(rs_dyn_trip_run(rs_trip_get_params(t), &g.s1, &g.s2, &fx, &r, d), RS_OK);
+        gap[i] = (r.omega_trip - onset) / onset;
+        if (verbose())
+            printf("beta %5.1f: flexible %.5f rpm, quasi-static onset %.5f rpm, relative gap %.3e\n", betas[i],
+                   r.omega_trip / RS_RPM, onset / RS_RPM, gap[i]);
+        rs_dyn_trip_result_free(&r);
+        rs_trip_free(t);
+        rs_diag_free(d);
+    }
+    ck_assert(fabs(gap[0]) < 1e-4);
+    ck_assert(gap[0] < gap[1] && gap[1] < gap[2]);
+}
+END_TEST
+
+/* m_s -> 0 (the springs' density scaled down, the same springs in both
+ * models): the flexible trip tends to the quasi-static simulation. */
+START_TEST(test_massless_springs)
+{
+    double scale[3] = {1.0, 0.1, 0.01}, diff[3];
+    for (int i = 0; i < 3; i++) {
+        rs_test_design g;
+        rs_test_design_init(&g, 20.0, 0);
+        g.s1.mass *= scale[i];
+        g.s2.mass *= scale[i];
+        pair a = run_pair(&g, 16, 0.005);
+        diff[i] = fabs(a.flex - a.quasi) / RS_RPM;
+        if (verbose())
+            printf("m_s x %.2f: flexible %.5f rpm, quasi-static %.5f rpm, |difference| %.5f rpm\n", scale[i],
+                   a.flex / RS_RPM, a.quasi / RS_RPM, diff[i]);
+        rs_dyn_trip_result_free(&a.r);
+    }
+    ck_assert(diff[1] < diff[0] && diff[2] < diff[1]);
+    ck_assert(diff[2] < 0.01);
+}
+END_TEST
+
+/* The flexible trip speed converges as the elements grow. */
+START_TEST(test_element_convergence)
+{
+    int ns[4] = {8, 16, 32, 64};
+    double w[4];
+    for (int i = 0; i < 4; i++) {
+        rs_test_design g;
+        rs_test_design_init(&g, 20.0, 0);
+        pair a = run_pair(&g, ns[i], 0.005);
+        w[i] = a.flex / RS_RPM;
+        printf("flexible trip, %2d elements per spring: %.5f rpm (quasi-static %.5f rpm)\n", ns[i], w[i],
+               a.quasi / RS_RPM);
+        rs_dyn_trip_result_free(&a.r);
+    }
+    double d8 = fabs(w[0] - w[3]), d16 = fabs(w[1] - w[3]), d32 = fabs(w[2] - w[3]);
+    printf("differences to 64 elements: %.5f %.5f %.5f rpm\n", d8, d16, d32);
+    ck_assert(d32 <= d16 && d16 <= d8);
+    ck_assert(d32 < 0.01);
+}
+END_TEST
+
+/* A flooded bore (870 kg/m^3, with film drag): plungers and springs buoyant
+ * (docs/trip.md 11.1; the springs' closed form and bars both carry
+ * m_s (1 - rho_f/rho_wire) as centrifugal mass, the bars the true mass as
+ * inertia).  The oil moves the flexible trip by what it moves the
+ * quasi-static one (+200 rpm), and the two stay within a rpm. */
+START_TEST(test_flooded)
+{
+    double shift[2], gap[2];
+    for (int oil = 0; oil < 2; oil++) {
+        rs_test_design g;
+        rs_test_design_init(&g, 20.0, 0);
+        if (oil) {
+            double rho_f = 870.0;
+            g.p.env.fluid_density = rho_f;
+            g.p.env.viscosity = 0.03;
+            for (int j = 0; j < 2; j++) {
+                g.p.env.clearance[j] = 10e-6;
+                g.p.env.guide_length[j] = 10e-3;
+            }
+            g.s1.mass *= 1.0 - rho_f / g.s1.density;
+            g.s2.mass *= 1.0 - rho_f / g.s2.density;
+        }
+        pair a = run_pair(&g, 16, 0.005);
+        shift[oil] = a.quasi / RS_RPM;
+        gap[oil] = (a.flex - a.quasi) / RS_RPM;
+        if (verbose())
+            printf("%s: quasi-static %.4f rpm, flexible %.4f rpm (%+.4f)\n", oil ? "flooded" : "dry", a.quasi / RS_RPM,
+                   a.flex / RS_RPM, gap[oil]);
+        rs_dyn_trip_result_free(&a.r);
+    }
+    ck_assert(shift[1] - shift[0] > 150.0);
+    ck_assert(fabs(gap[1]) < 1.0 && fabs(gap[1] - gap[0]) < 0.5);
+}
+END_TEST
+
+/* Unilateral seats: the outer spring with 0.5 mm precompression on a pair
+ * held on its seat (outer plunger's centre across the axis, inner spring
+ * preloaded past the run) loses its bushing seat where the closed form's
+ * outward end force c_out(omega) = 0 (theory 2), on a slow ramp: the
+ * flexible run opens that contact at that speed and the seat force of
+ * the open end stays 0. */
+START_TEST(test_seat_lifts_off)
+{
+    rs_test_design g;
+    rs_test_design_init(&g, 2.0, 0);
+    g.s1.free_length = 42.5e-3;
+    g.s2.installed_length = 30e-3;
+    g.p.z2_out = 36e-3;
+    g.p.d_1 = -10e-3;
+    g.p.omega_0 = 348.0;
+    g.p.omega_end = 360.0;
+    double lo = 300.0, hi = 380.0, ci, co;
+    for (int i = 0; i < 100; i++) {
+        double mid = 0.5 * (lo + hi);
+        rs_rotating_end_forces(g.s1.rate, g.s1.mass, g.s1.free_length - (g.p.z1_out - g.p.z1_in), g.p.z1_in,
+                               g.p.z1_out, mid, &ci, &co);
+        if (co > 0.0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    rs_diag *d = rs_diag_alloc();
+    rs_trip *t = rs_trip_alloc(&g.p, d);
+    ck_assert_ptr_nonnull(t);
+    rs_dyn_flexible fx = {16, 0.005};
+    rs_dyn_trip_result r;
+    ck_assert_int_eq(rs_dyn_trip_run(rs_trip_get_params(t), &g.s1, &g.s2, &fx, &r, d), RS_NO_TRIP);
+    if (verbose())
+        printf("seat lift-off: flexible %.6f rad/s (end %d), closed form c_out = 0 at %.6f rad/s; %ld lift-offs, "
+               "%ld landings\n", r.omega_first_liftoff, r.first_liftoff_end, lo, r.n_liftoffs, r.n_landings);
+    ck_assert(r.liftoff);
+    ck_assert_int_eq(r.first_liftoff_end, 1); /* outer spring, outward end */
+    ck_assert_rel(r.omega_first_liftoff, lo, 2e-4);
+    ck_assert(fabs(r.samples[r.n_samples - 1].c_out[0]) < 1e-6); /* the open end carries nothing */
+    rs_dyn_trip_result_free(&r);
+    rs_trip_free(t);
+    rs_diag_free(d);
+}
+END_TEST
+
+static Suite *suite(void)
+{
+    Suite *s = suite_create("dyn_trip");
+    TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, test_design_trip);
+    tcase_add_test(tc, test_beta_to_zero);
+    tcase_add_test(tc, test_massless_springs);
+    tcase_add_test(tc, test_element_convergence);
+    tcase_add_test(tc, test_seat_lifts_off);
+    tcase_add_test(tc, test_flooded);
+    suite_add_tcase(s, tc);
+    return s;
+}
+
+int main(void) { return rs_test_main(suite()); }
