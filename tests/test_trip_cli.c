@@ -162,8 +162,42 @@ START_TEST(rundown_refusals)
     const char *hard[] = {"trip", stuck, "--rundown", NULL};
     err = NULL;
     ck_assert_int_eq(rs_test_run_cli(hard, NULL, &err), 5);
-    ck_assert_ptr_nonnull(strstr(err, "did not reset on the run-down: not back on their seats by standstill"));
+    snprintf(want, sizeof want, "%s:22: error: spindle.deceleration: the plungers did not reset on the run-down: "
+             "not back on their seats by standstill", stuck);
+    ck_assert_msg(strstr(err, want), "got %s", err);
+    /* one refusal, one error line: the balance held at standstill is a '-' in the table, not an error */
+    const char *first_error = strstr(err, "error:");
+    ck_assert_msg(!strstr(first_error + 1, "error:"), "more than one error line: %s", err);
     free(err);
+    /* the echo of the case shows the deceleration it understood */
+    err = NULL;
+    slow = with_spindle("slow.cfg", "spindle = { start = \"3000 rpm\"; acceleration = \"20 rad/s^2\"; "
+                                    "deceleration = \"60 rpm/s\"; };\n");
+    const char *echo[] = {"trip", slow, "--rundown", NULL};
+    ck_assert_int_eq(rs_test_run_cli(echo, NULL, &err), 0);
+    ck_assert_msg(strstr(err, "delta = 6.28319 rad/s^2 on the run-down (spindle.deceleration)"), "got %s", err);
+    free(err);
+}
+END_TEST
+
+/* A one-spring case given to trip, sweep, adjust or curve: one error line, not one per missing group. */
+START_TEST(spring_case_is_one_line)
+{
+    const char *cfg = rs_test_source_path("tests/data/bad_trip_spring_case.cfg");
+    const char *trip[] = {"trip", cfg, NULL};
+    const char *sweep[] = {"sweep", cfg, "--set", "spindle.acceleration=5:10:2", NULL};
+    const char *adjust[] = {"adjust", cfg, NULL};
+    char csv[600];
+    snprintf(csv, sizeof csv, "%s/c.csv", rs_test_tmpdir());
+    const char *curve[] = {"curve", cfg, "--spring", "inner", "-o", csv, NULL};
+    const char *const *runs[] = {trip, sweep, adjust, curve};
+    for (int i = 0; i < 4; i++) {
+        char *err = NULL;
+        ck_assert_int_eq(rs_test_run_cli(runs[i], NULL, &err), 1);
+        ck_assert_msg(strstr(err, ":4: error: spring: this is a spring case (one spring)") != NULL, "%s", err);
+        ck_assert_msg(strchr(err, '\n') == err + strlen(err) - 1, "%s: more than one line: %s", runs[i][0], err);
+        free(err);
+    }
 }
 END_TEST
 
@@ -186,7 +220,9 @@ START_TEST(no_trip_is_a_physics_refusal)
     const char *args[] = {"trip", cfg, NULL};
     char *err = NULL;
     ck_assert_int_eq(rs_test_run_cli(args, NULL, &err), 5);
-    ck_assert_ptr_nonnull(strstr(err, "did not trip"));
+    char want[700];
+    snprintf(want, sizeof want, "%s:22: error: spindle: the plungers did not trip", cfg);
+    ck_assert_msg(strstr(err, want), "got %s", err);
     free(err);
 }
 END_TEST
@@ -681,6 +717,7 @@ int main(void)
     tcase_add_test(tc, rundown_shipped_case);
     tcase_add_test(tc, rundown_refusals);
     tcase_add_test(tc, no_trip_is_a_physics_refusal);
+    tcase_add_test(tc, spring_case_is_one_line);
     tcase_add_test(tc, sweep_trends);
     tcase_add_test(tc, sweep_bad_keys);
     tcase_add_test(tc, adjust_round_trip);

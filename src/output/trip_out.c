@@ -32,6 +32,8 @@ void rs_trip_case_echo(FILE *f, const rs_trip_case *tc)
             : tc->spring_model == RS_SPRINGS_CURVES   ? "FE curves"
             : tc->spring_model == RS_SPRINGS_FLEXIBLE ? "flexible bars (docs/trip.md 14), beside the closed form"
                                                       : "closed form (theory 2)");
+    if (tc->has_deceleration)
+        fprintf(f, "  spindle: delta = %.6g rad/s^2 on the run-down (spindle.deceleration)\n", tc->deceleration);
     if (tc->spring_model == RS_SPRINGS_FLEXIBLE)
         fprintf(f, "  flexible springs: %d elements each, damping ratio %g at the first surge mode\n",
                 tc->flexible_elements, tc->flexible_damping);
