@@ -38,17 +38,43 @@ void rs_rotating_coefficients(double phi, double *a, double *b)
         rs_rotating_coefficients_direct(phi, a, b);
 }
 
+/* The coefficients depend on (k, m_s, omega) only, and the trip solvers ask for the same two
+ * springs at one speed many times over (a travel integral holds omega fixed for hundreds of
+ * positions).  Each thread remembers the last speed of the last two springs: a hit returns the
+ * very numbers a fresh computation gives, so results do not change by a bit. */
+typedef struct coefficient_memo {
+    double k, m_s, omega, phi, a, b;
+} coefficient_memo;
+
+static _Thread_local coefficient_memo memo[2] = {{.omega = NAN}, {.omega = NAN}}; /* NaN: never a hit */
+static _Thread_local int memo_next;
+
+static void coefficients_at(double k, double m_s, double omega, double *phi, double *a, double *b)
+{
+    for (int i = 0; i < 2; i++)
+        if (memo[i].omega == omega && memo[i].k == k && memo[i].m_s == m_s) {
+            *phi = memo[i].phi;
+            *a = memo[i].a;
+            *b = memo[i].b;
+            return;
+        }
+    *phi = omega * sqrt(m_s / k);
+    if (!(isfinite(*phi) && *phi < RS_PI)) return; /* the caller reports it; nothing to keep */
+    rs_rotating_coefficients(*phi, a, b);
+    memo[memo_next] = (coefficient_memo){k, m_s, omega, *phi, *a, *b};
+    memo_next ^= 1;
+}
+
 /* docs/theory.md eq. 2.4-2.5:
  *   C_a = k l - k (A z_a + B z_h),   C_h = k l + k (B z_a + A z_h). */
 int rs_rotating_end_forces(double k, double m_s, double l, double z_a, double z_h, double omega,
                            double *c_adjusting, double *c_striking)
 {
-    double phi = fabs(omega) * sqrt(m_s / k);
+    double phi, a = 0.0, b = 0.0;
+    coefficients_at(k, m_s, fabs(omega), &phi, &a, &b);
     /* a non-finite input is not a critical speed: say what it is */
     if (!isfinite(l) || !isfinite(z_a) || !isfinite(z_h) || !isfinite(phi)) return RS_ERR_NUMERIC;
     if (!(phi < RS_PI)) return RS_CRITICAL;
-    double a, b;
-    rs_rotating_coefficients(phi, &a, &b);
     double ca = k * l - k * (a * z_a + b * z_h);
     double ch = k * l + k * (b * z_a + a * z_h);
     if (!isfinite(ca) || !isfinite(ch)) /* phi within rounding of pi, or positions too large */
