@@ -7,6 +7,8 @@
 
 #define W_RTOL 1e-12 /* inner integral W(x) */
 #define V_RTOL 1e-10 /* outer integral of v(x) */
+#define CHEB_N 16     /* Chebyshev interpolant of F(x) over the travel */
+#define CHEB_TAIL 1e-14 /* its last coefficients below this times |F(0)| + |F(X)|: F is that smooth */
 
 /* One travel: a body of mass m moving x in [0, X] under the net force F(x)
  * at the fixed speed omega (docs/trip.md section 6). */
@@ -20,6 +22,9 @@ typedef struct travel {
     double f_scale;  /* |F| scale for the W < 0 test [N] */
     double w_min;    /* most negative W met [J] */
     double x_neg;    /* where [m] */
+    double len;      /* the travel X [m] */
+    int smooth;      /* 1: W(x) from the Chebyshev antiderivative below */
+    double anti[CHEB_N + 2]; /* Chebyshev coefficients of W(t) / (X/2), t = 2x/X - 1 */
 } travel;
 
 /* F_2(x) = m_h2 w^2 (r_0 + x) - f_2 - S_2(x)             (P34)
@@ -36,6 +41,53 @@ static int net_force(double x, void *ctx, double *f)
     return RS_OK;
 }
 
+/* sum_{k=0}^{n} c_k T_k(t) by Clenshaw's recurrence */
+static double chebyshev_sum(const double *c, int n, double t)
+{
+    double b1 = 0.0, b2 = 0.0;
+    for (int k = n; k >= 1; k--) {
+        double b0 = 2.0 * t * b1 - b2 + c[k];
+        b2 = b1;
+        b1 = b0;
+    }
+    return t * b1 - b2 + c[0];
+}
+
+/* The work W(x) = int_0^x F for every x at once (Trefethen, "Approximation Theory and
+ * Approximation Practice", ch. 3 and 19): F interpolated at the CHEB_N + 1 Chebyshev points
+ * of [0, X], its series integrated term by term.  The closed-form and static laws give an F
+ * affine in x (docs/trip.md 6), which the interpolant holds to rounding; a table law or a seat
+ * lifting off on the way leaves a tail, and then W comes from the adaptive quadrature as
+ * before (tr->smooth = 0).  This replaces about 15 force evaluations per W by none. */
+static int chebyshev_work(travel *tr)
+{
+    double f[CHEB_N + 1], a[CHEB_N + 3] = {0}, fmax_abs = 0.0;
+    int st;
+    tr->smooth = 0;
+    for (int j = 0; j <= CHEB_N; j++) {
+        if ((st = net_force(0.5 * tr->len * (1.0 + cos(RS_PI * j / CHEB_N)), tr, &f[j])) != RS_OK) return st;
+        fmax_abs = fmax(fmax_abs, fabs(f[j]));
+    }
+    for (int k = 0; k <= CHEB_N; k++) {
+        double sum = 0.0;
+        for (int j = 0; j <= CHEB_N; j++) {
+            double w = (j == 0 || j == CHEB_N) ? 0.5 : 1.0;
+            sum += w * f[j] * cos(RS_PI * (double)j * k / CHEB_N);
+        }
+        a[k] = 2.0 * sum / CHEB_N * ((k == 0 || k == CHEB_N) ? 0.5 : 1.0);
+    }
+    if (fabs(a[CHEB_N - 1]) + fabs(a[CHEB_N]) > CHEB_TAIL * fmax(tr->f_scale, fmax_abs)) return RS_OK;
+    /* int T_0 = T_1, int T_k = T_{k+1}/(2(k+1)) - T_{k-1}/(2(k-1)); the constant makes W(0) = 0 */
+    double at_start = 0.0;
+    for (int k = 1; k <= CHEB_N + 1; k++) {
+        tr->anti[k] = ((k == 1 ? 2.0 : 1.0) * a[k - 1] - a[k + 1]) / (2.0 * k);
+        at_start += (k % 2 ? -1.0 : 1.0) * tr->anti[k];
+    }
+    tr->anti[0] = -at_start;
+    tr->smooth = 1;
+    return RS_OK;
+}
+
 /* integrand of int_0^X v(x) dx after x = s^2 (dx = 2 s ds), which removes the
  * sqrt(x) behaviour of v at x = 0 when F(0) > 0 (P35) */
 static int speed_integrand(double s, void *ctx, double *g)
@@ -46,8 +98,12 @@ static int speed_integrand(double s, void *ctx, double *g)
         *g = 0.0;
         return RS_OK;
     }
-    int st = trip_integrate(net_force, tr, 0.0, x, 1e-14 * tr->f_scale * x, W_RTOL, &w, &err);
-    if (st != RS_OK) return st;
+    if (tr->smooth) {
+        w = 0.5 * tr->len * chebyshev_sum(tr->anti, CHEB_N + 1, 2.0 * x / tr->len - 1.0);
+    } else {
+        int st = trip_integrate(net_force, tr, 0.0, x, 1e-14 * tr->f_scale * x, W_RTOL, &w, &err);
+        if (st != RS_OK) return st;
+    }
     if (w < tr->w_min) {
         tr->w_min = w;
         tr->x_neg = x;
@@ -71,6 +127,11 @@ static int travel_time(travel *tr, double len, double *t, double *vbar, rs_diag 
     tr->f_scale = fabs(f0) + fabs(f1);
     tr->w_min = 0.0;
     tr->x_neg = 0.0;
+    tr->len = len;
+    if ((st = chebyshev_work(tr)) != RS_OK) {
+        rs_diag_error(d, NULL, 0, "trip", "paper estimate, %s: %s", what, rs_strerror(st));
+        return st;
+    }
     st = trip_integrate(speed_integrand, tr, 0.0, sqrt(len), 0.0, V_RTOL, &integral, &err);
     if (st != RS_OK) {
         rs_diag_error(d, NULL, 0, "trip", "paper estimate, %s: quadrature failed (%s)", what,
