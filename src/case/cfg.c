@@ -9,12 +9,23 @@
 
 #include "case_impl.h"
 
+/* text appended at buf[at], cut at len - 1 as snprintf cuts; the new end */
+static size_t append_text(char *buf, size_t len, size_t at, const char *text)
+{
+    while (*text && at + 1 < len) buf[at++] = *text++;
+    return at;
+}
+
+/* "parent.name" (or "name"); called for every setting of every study sample, so not snprintf */
 const char *rs_cfg_path(char *buf, size_t len, const char *parent, const char *name)
 {
-    if (parent && *parent)
-        snprintf(buf, len, "%s.%s", parent, name);
-    else
-        snprintf(buf, len, "%s", name);
+    if (len == 0) return buf;
+    size_t at = 0;
+    if (parent && *parent) {
+        at = append_text(buf, len, at, parent);
+        at = append_text(buf, len, at, ".");
+    }
+    buf[append_text(buf, len, at, name)] = '\0';
     return buf;
 }
 
