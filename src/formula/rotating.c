@@ -26,8 +26,10 @@ void rs_rotating_coefficients_series(double phi, double *a, double *b)
 
 void rs_rotating_coefficients_direct(double phi, double *a, double *b)
 {
-    *a = 1.0 - phi / tan(phi);
-    *b = phi / sin(phi) - 1.0;
+    /* cot = cos/sin: one sincos instead of tan and sin (the compiler pairs them), within an ulp of tan */
+    double s = sin(phi), c = cos(phi);
+    *a = 1.0 - phi * c / s;
+    *b = phi / s - 1.0;
 }
 
 void rs_rotating_coefficients(double phi, double *a, double *b)

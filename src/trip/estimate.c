@@ -61,18 +61,19 @@ static double chebyshev_sum(const double *c, int n, double t)
  * before (tr->smooth = 0).  This replaces about 15 force evaluations per W by none. */
 static int chebyshev_work(travel *tr)
 {
-    double f[CHEB_N + 1], a[CHEB_N + 3] = {0}, fmax_abs = 0.0;
+    double f[CHEB_N + 1], a[CHEB_N + 3] = {0}, cosine[2 * CHEB_N], fmax_abs = 0.0;
     int st;
     tr->smooth = 0;
+    for (int m = 0; m < 2 * CHEB_N; m++) cosine[m] = cos(RS_PI * m / CHEB_N);
     for (int j = 0; j <= CHEB_N; j++) {
-        if ((st = net_force(0.5 * tr->len * (1.0 + cos(RS_PI * j / CHEB_N)), tr, &f[j])) != RS_OK) return st;
+        if ((st = net_force(0.5 * tr->len * (1.0 + cosine[j]), tr, &f[j])) != RS_OK) return st;
         fmax_abs = fmax(fmax_abs, fabs(f[j]));
     }
     for (int k = 0; k <= CHEB_N; k++) {
         double sum = 0.0;
         for (int j = 0; j <= CHEB_N; j++) {
             double w = (j == 0 || j == CHEB_N) ? 0.5 : 1.0;
-            sum += w * f[j] * cos(RS_PI * (double)j * k / CHEB_N);
+            sum += w * f[j] * cosine[(j * k) % (2 * CHEB_N)];
         }
         a[k] = 2.0 * sum / CHEB_N * ((k == 0 || k == CHEB_N) ? 0.5 : 1.0);
     }
