@@ -102,5 +102,8 @@ int rs_trip_case_read_environment(rs_reader *r, const config_setting_t *root, st
 /* A trip case's tolerances and acceptance band (tolerance_cfg.c, docs/studies.md), read
  * before the overrides so that the nominal values are the case's.  RS_OK or RS_ERR_INPUT. */
 int rs_trip_case_read_tolerances(rs_reader *r, const config_setting_t *root, struct rs_trip_case *tc);
+/* The optional flexible group of a trip case (flexible_cfg.c); after the spring model. */
+struct rs_trip_case;
+int rs_trip_case_read_flexible(rs_reader *r, const config_setting_t *root, struct rs_trip_case *tc);
 
 #endif /* RS_CASE_IMPL_H */

@@ -47,6 +47,8 @@ int rs_cli_bench_modes(int quick, rs_diag *d);
 /* The tolerance-study section (bench_study.c): 10,000 samples of cases/trip_tolerance.cfg by the
  * paper's method (direct and fast path, 1 and 2 threads) and the dynamic one; quick: fewer. */
 int rs_cli_bench_study(int quick, rs_diag *d);
+/* The flexible-spring trip section of `rotspring bench` (bench_dyn.c). */
+int rs_cli_bench_dyn(int quick, rs_diag *d);
 
 /* ---- a command's spring (case_select.c) ---- */
 struct rs_case;
@@ -143,5 +145,19 @@ int rs_cli_study_uses_ratio(const rs_cli_study *s);
 void rs_cli_study_fe_per_sample(rs_cli_study *s);
 /* Samples that gave warnings so far. */
 long rs_cli_study_warned(const rs_cli_study *s);
+/* ---- spring_model = "flexible" (trip_flex_cli.c, docs/trip.md 14) ---- */
+#include "rs_dyn.h"
+/* Run the flexible trip of tc (laws from rs_cli_trip_laws).  fr's samples: rs_dyn_trip_result_free. */
+int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_trip_result *fr, rs_diag *d);
+/* The flexible section of the trip output, beside the quasi-static run. */
+void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_trip_result *fr);
+/* The summary with dynamic_trip_rpm from the flexible run and its keys added. */
+int rs_cli_trip_flex_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                             const rs_trip_estimate *e, const rs_trip_result *quasi, const rs_trip_reset_view *reset,
+                             const rs_dyn_trip_result *fr, rs_diag *d);
+/* x.csv -> x_springs.csv (the seat-force CSV and figure beside --csv and --plot). */
+void rs_cli_trip_flex_sibling(char *out, size_t len, const char *path);
+int rs_cli_trip_flex_csv(const char *path, const rs_dyn_trip_result *fr, rs_diag *d);
+int rs_cli_trip_flex_plot(const char *path, const rs_dyn_trip_result *fr, rs_diag *d);
 
 #endif /* RS_CLI_H */

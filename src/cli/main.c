@@ -53,11 +53,14 @@ static const cli_command commands[] = {
      "trip CASE [--method paper|dynamic|both] [--csv FILE] [--plot FILE] [--summary FILE] [--rundown]\n"
      "                 static onsets, sequence and trip speed of a trip case; --rundown: then the\n"
      "                 run-down at spindle.deceleration (default: the acceleration) and the reset\n"
-     "                 speeds, the hysteresis and (with --plot) the loop FILE_reset.png\n"},
+     "                 speeds, the hysteresis and (with --plot) the loop FILE_reset.png; with\n"
+     "                 spring_model = \"flexible\" also the trip with both springs as bars\n"
+     "                 beside it (--csv/--plot add FILE_springs.csv/.png: the seat forces)\n"},
     {"sweep", rs_cmd_sweep,
      "sweep CASE --set KEY=FROM:TO:STEPS [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against any numeric setting (e.g. spindle.acceleration,\n"
-     "                 environment.temperature); flags knife edges where the sequence changes\n"},
+     "                 environment.temperature); flags knife edges where the sequence changes;\n"
+     "                 a flexible case adds the flexible springs' trip speed\n"},
     {"tolerance", rs_cmd_tolerance,
      "tolerance CASE [--samples N] [--seed S] [--method paper|dynamic] [--csv FILE] [--summary FILE]\n"
      "                 [--plot FILE] [--progress] [--fe-per-sample]\n"

@@ -145,6 +145,17 @@ typedef struct rs_trip_reset_view {
 int rs_trip_write_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
                           const rs_trip_estimate *e, const rs_trip_result *r, const rs_trip_reset_view *reset,
                           rs_diag *d);
+/* The same with extra rows at the end (the flexible springs' keys, docs/trip.md 14). */
+typedef struct rs_summary_row {
+    const char *key;
+    double value;
+    int ok;           /* 0: the value is written as not available */
+    const char *unit;
+} rs_summary_row;
+int rs_trip_write_summary_rows(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
+                               const rs_trip_estimate *e, const rs_trip_result *r,
+                               const rs_trip_reset_view *reset, const rs_summary_row *extra, int n_extra,
+                               rs_diag *d);
 /* Trajectory CSV: t_s,speed_rpm,q1_m,q2_m,q1dot_m_s,q2dot_m_s,stage,event; with a run-down
  * (down not NULL) also its rows, t shifted by t_down (the trip time), and a column phase
  * (run_up, run_down). */
