@@ -7,6 +7,19 @@
 
 #include "rs_test.h"
 
+static char *read_all(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *buf = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (buf) buf[fread(buf, 1, (size_t)n, f)] = '\0';
+    fclose(f);
+    return buf;
+}
+
 /* The flexible case prints both trip speeds; its quasi-static one is the
  * shipped closed-form case's simulated trip speed to the last digit; the
  * surge frequencies are the bars' pi sqrt(k/m_s) / 2 pi to their FE error. */
@@ -41,7 +54,19 @@ START_TEST(trip_flexible_summary)
     ck_assert_rel(rs_test_summary_value(sum, "inner_spring_surge_hz", NULL, 0), 0.5 * sqrt(g.s2.rate / g.s2.mass), 1e-3);
     ck_assert_rel(rs_test_summary_value(sum, "outer_spring_surge_hz", NULL, 0), 0.5 * sqrt(g.s1.rate / g.s1.mass), 1e-3);
     ck_assert(rs_test_summary_value(sum, "flexible_seat_liftoff", NULL, 0) == 0.0);
-    ck_assert(rs_test_exists(csv_springs) && rs_test_exists(fig_springs));
+    /* one figure: the seat-force panels under Fig. 13a, no separate FILE_springs.png */
+    ck_assert(rs_test_exists(csv_springs) && rs_test_exists(fig) && !rs_test_exists(fig_springs));
+    char gp[512], dat[512];
+    snprintf(gp, sizeof gp, "%s/f.gp", dir);
+    snprintf(dat, sizeof dat, "%s/f.dat", dir);
+    char *script = read_all(gp), *data = read_all(dat);
+    ck_assert(script && data);
+    ck_assert_ptr_nonnull(strstr(script, "set multiplot"));
+    ck_assert_ptr_nonnull(strstr(script, "time from the impact [ms]"));
+    ck_assert_ptr_nonnull(strstr(script, "data index 9 using 1:2"));
+    ck_assert_ptr_nonnull(strstr(data, "# index 9: inner spring, on the back cover"));
+    free(script);
+    free(data);
     char why[512], header[16][256];
     int n_cols = 0, n_rows = 0;
     ck_assert_msg(rs_test_csv_check(csv_springs, 0, header, 16, &n_cols, &n_rows, why, sizeof why) == 0, "%s", why);

@@ -155,9 +155,11 @@ void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_t
 int rs_cli_trip_flex_summary(const char *path, const rs_trip_case *tc, const rs_trip_static *st,
                              const rs_trip_estimate *e, const rs_trip_result *quasi, const rs_trip_reset_view *reset,
                              const rs_dyn_trip_result *fr, rs_diag *d);
-/* x.csv -> x_springs.csv (the seat-force CSV and figure beside --csv and --plot). */
+/* x.csv -> x_springs.csv (the seat-force CSV beside --csv). */
 void rs_cli_trip_flex_sibling(char *out, size_t len, const char *path);
 int rs_cli_trip_flex_csv(const char *path, const rs_dyn_trip_result *fr, rs_diag *d);
-int rs_cli_trip_flex_plot(const char *path, const rs_dyn_trip_result *fr, rs_diag *d);
+/* Fig. 13a (the quasi-static run's trajectory) with the flexible run's seat forces in two panels under it. */
+int rs_cli_trip_flex_plot(const char *path, const rs_trip_case *tc, const rs_trip_result *quasi,
+                          const rs_trip_traj *traj, const rs_dyn_trip_result *fr, rs_diag *d);
 
 #endif /* RS_CLI_H */

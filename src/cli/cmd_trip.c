@@ -169,14 +169,10 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_cli_io_output(&io, "--summary", a.summary);
     rs_cli_io_figure(&io, "--plot", a.plot);
     int flexible = tc.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
-    char flex_csv[4200], flex_fig[4200];
+    char flex_csv[4200];
     if (flexible && a.csv) {
         rs_cli_trip_flex_sibling(flex_csv, sizeof flex_csv, a.csv);
         rs_cli_io_output(&io, "--csv (spring seat forces)", flex_csv);
-    }
-    if (flexible && a.plot) {
-        rs_cli_trip_flex_sibling(flex_fig, sizeof flex_fig, a.plot);
-        rs_cli_io_figure(&io, "--plot (spring seat forces)", flex_fig);
     }
     char beta[4200], loop[4200];
     if (a.plot && tc.n_accel > 1) {
@@ -250,16 +246,14 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
             fprintf(stderr, "Trajectory written to %s (%zu samples)\n", rs_cli_out_name(a.csv), traj.n + traj_down.n);
     }
     if (status == RS_OK && a.plot) {
-        status = rs_trip_plot_traj(a.plot, &tc, &r, &traj, d);
+        /* flexible: the seat-force panels under Fig. 13a, in the same figure */
+        status = flexible ? rs_cli_trip_flex_plot(a.plot, &tc, &r, &traj, &fr, d)
+                          : rs_trip_plot_traj(a.plot, &tc, &r, &traj, NULL, 0, d);
         if (status == RS_OK) fprintf(stderr, "Figure written to %s (gnuplot script and data beside it)\n", a.plot);
     }
     if (status == RS_OK && flexible && a.csv) {
         status = rs_cli_trip_flex_csv(flex_csv, &fr, d);
         if (status == RS_OK) fprintf(stderr, "Spring seat forces written to %s (%zu samples)\n", flex_csv, fr.n_samples);
-    }
-    if (status == RS_OK && flexible && a.plot) {
-        status = rs_cli_trip_flex_plot(flex_fig, &fr, d);
-        if (status == RS_OK) fprintf(stderr, "Figure written to %s (spring seat forces)\n", flex_fig);
     }
     if (status == RS_OK && a.plot && have_reset) {
         status = rs_trip_plot_reset(loop, &tc, &st, &r, &traj, &reset, &traj_down, d);

@@ -55,7 +55,8 @@ static const cli_command commands[] = {
      "                 run-down at spindle.deceleration (default: the acceleration) and the reset\n"
      "                 speeds, the hysteresis and (with --plot) the loop FILE_reset.png; with\n"
      "                 spring_model = \"flexible\" also the trip with both springs as bars\n"
-     "                 beside it (--csv/--plot add FILE_springs.csv/.png: the seat forces)\n"},
+     "                 beside it (--csv adds FILE_springs.csv, --plot panels under Fig. 13a:\n"
+     "                 the seat forces)\n"},
     {"sweep", rs_cmd_sweep,
      "sweep CASE --set KEY=FROM:TO:STEPS [--method paper|dynamic|both] [--csv FILE] [--plot FILE]\n"
      "                 trip speed against any numeric setting (e.g. spindle.acceleration,\n"

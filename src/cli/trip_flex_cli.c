@@ -118,44 +118,69 @@ int rs_cli_trip_flex_csv(const char *path, const rs_dyn_trip_result *fr, rs_diag
     return rs_outfile_commit(&o, d);
 }
 
-/* The spring end forces against the spindle speed around the flight
- * (the figure under Fig. 13a): the surge after the inner plunger's impact. */
-int rs_cli_trip_flex_plot(const char *path, const rs_dyn_trip_result *fr, rs_diag *d)
+/* The time of the inner plunger's impact on the cavity top (the first sample at its speed), else -1. */
+static double impact_time(const rs_dyn_trip_result *fr)
+{
+    if (!fr->inner_topped) return -1.0;
+    for (size_t i = 0; i < fr->n_samples; i++)
+        if (fr->samples[i].omega >= fr->omega_inner_top) return fr->samples[i].t;
+    return -1.0;
+}
+
+/* Fig. 13a with two panels under it (docs/trip.md 14.5): the spring end
+ * forces against the spindle speed (Fig. 13a's zoom), and against the time
+ * from the inner plunger's impact, where the surge it starts is visible. */
+int rs_cli_trip_flex_plot(const char *path, const rs_trip_case *tc, const rs_trip_result *quasi,
+                          const rs_trip_traj *traj, const rs_dyn_trip_result *fr, rs_diag *d)
 {
     size_t n = fr->n_samples;
-    double *x = malloc((n + 1) * sizeof *x), *y[4];
-    int status = x ? RS_OK : RS_ERR_NOMEM;
+    double *x = malloc((n + 1) * sizeof *x), *xt = malloc((n + 1) * sizeof *xt), *y[4];
+    int status = x && xt ? RS_OK : RS_ERR_NOMEM;
     for (int k = 0; k < 4; k++) {
         y[k] = malloc((n + 1) * sizeof *y[k]);
         if (!y[k]) status = RS_ERR_NOMEM;
     }
     if (status == RS_OK) {
+        double t_imp = impact_time(fr);
         for (size_t i = 0; i < n; i++) {
             const rs_dyn_trip_sample *s = &fr->samples[i];
             x[i] = RPM(s->omega);
+            xt[i] = 1e3 * (s->t - (t_imp >= 0.0 ? t_imp : fr->t_trip));
             y[0][i] = s->c_in[0];
             y[1][i] = s->c_out[0];
             y[2][i] = s->c_in[1];
             y[3][i] = s->c_out[1];
         }
-        rs_xy_series series[4] = {
-            {"outer spring, on the outer plunger", (int)n, x, y[0], "lines lw 2 lc rgb '#1f77b4'", 0},
-            {"outer spring, on the bushing", (int)n, x, y[1], "lines lw 2 dt 2 lc rgb '#1f77b4'", 0},
-            {"inner spring, on the inner plunger", (int)n, x, y[2], "lines lw 2 lc rgb '#d62728'", 0},
-            {"inner spring, on the back cover", (int)n, x, y[3], "lines lw 2 dt 2 lc rgb '#d62728'", 0},
-        };
-        char title[256];
-        snprintf(title, sizeof title, "Spring seat forces, flexible springs (%d elements each)", fr->elements);
-        rs_xy_chart chart = {title, "spindle speed [rpm]", "compressive seat force [N]", NULL, "top left", 4, series,
-                             0, NULL, 0, 0};
-        if (fr->inner_lifted && fr->omega_trip > fr->omega_inner_lift) {
-            double span = RPM(fr->omega_trip - fr->omega_inner_lift);
-            chart.xmin = RPM(fr->omega_inner_lift) - 0.5 * span;
-            chart.xmax = RPM(fr->omega_trip) + 0.2 * span;
+        static const char *const names[4] = {"outer spring, on the outer plunger", "outer spring, on the bushing",
+                                             "inner spring, on the inner plunger", "inner spring, on the back cover"};
+        static const char *const styles[4] = {"lines lw 2 lc rgb '#1f77b4'", "lines lw 2 dt 2 lc rgb '#1f77b4'",
+                                              "lines lw 2 lc rgb '#d62728'", "lines lw 2 dt 2 lc rgb '#d62728'"};
+        rs_xy_series by_speed[4], by_time[4];
+        for (int k = 0; k < 4; k++) {
+            by_speed[k] = (rs_xy_series){names[k], (int)n, x, y[k], styles[k], 0};
+            by_time[k] = (rs_xy_series){names[k], (int)n, xt, y[k], styles[k], 0};
         }
-        status = rs_plot_xy(path, &chart, d);
+        char title[2][256];
+        snprintf(title[0], sizeof title[0], "Spring seat forces, flexible springs (%d elements each)", fr->elements);
+        snprintf(title[1], sizeof title[1], "The same against time: the surge after the inner plunger's impact%s",
+                 t_imp >= 0.0 ? "" : " (no impact: time from the trip)");
+        /* one legend for both panels, the plot areas aligned */
+        static const char *const frame[1] = {"set lmargin at screen 0.08\nset rmargin at screen 0.64"};
+        static const char *const mark[2] = {"set lmargin at screen 0.08\nset rmargin at screen 0.64\nunset key",
+                                            "set arrow from 0, graph 0 to 0, graph 1 nohead dt 3 lc rgb '#888888'"};
+        rs_xy_chart below[2] = {
+            {title[0], "spindle speed [rpm]", "seat force [N]", NULL, "at screen 0.99, graph 1 right top", 4, by_speed, 1,
+             frame, 0, 0},
+            {title[1], "time from the impact [ms]", "seat force [N]", NULL, NULL, 4, by_time, 2, mark,
+             -2.0, 0.0},
+        };
+        /* the time panel: 2 ms before the impact to just after the trip (without an impact: the last 20 ms) */
+        below[1].xmax = 1e3 * (fr->t_trip - (t_imp >= 0.0 ? t_imp : fr->t_trip)) + 0.5;
+        if (t_imp < 0.0) below[1].xmin = -20.0;
+        status = rs_trip_plot_traj(path, tc, quasi, traj, below, 2, d);
     }
     free(x);
+    free(xt);
     for (int k = 0; k < 4; k++) free(y[k]);
     return status;
 }

@@ -98,6 +98,10 @@ typedef struct rs_xy_chart {
 
 /* Write PATH.dat, PATH.gp and the figure.  RS_OK, RS_ERR_USAGE, RS_ERR_IO. */
 int rs_plot_xy(const char *path, const rs_xy_chart *chart, rs_diag *d);
+/* n_charts panels stacked in one figure (gnuplot multiplot): the first takes
+ * the upper half, the others share the lower half.  One PATH.dat (the panels'
+ * series numbered on in order) and one PATH.gp. */
+int rs_plot_xy_stack(const char *path, const rs_xy_chart *charts, int n_charts, rs_diag *d);
 
 /* ---- modes (src/output/modes_out.c, docs/modes.md) ---- */
 #include "rs_modes.h"
@@ -161,9 +165,11 @@ int rs_trip_write_summary_rows(const char *path, const rs_trip_case *tc, const r
  * (run_up, run_down). */
 int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, const rs_trip_traj *down, double t_down,
                        rs_diag *d);
-/* Fig. 13a: plunger lifts against spindle speed with the stage boundaries. */
+/* Fig. 13a: plunger lifts against spindle speed with the stage boundaries;
+ * n_below extra panels (the flexible springs' seat forces) go under it, in
+ * the same figure; a panel whose x range is unset takes Fig. 13a's zoom. */
 int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_result *r, const rs_trip_traj *tr,
-                      rs_diag *d);
+                      const rs_xy_chart *below, int n_below, rs_diag *d);
 /* ---- reset on run-down (src/output/reset_out.c) ---- */
 #include "rs_csv.h"
 /* The static resets and the simulated run-down: what comes back at what speed. */

@@ -270,7 +270,7 @@ int rs_trip_write_traj(const char *path, const rs_trip_traj *tr, const rs_trip_t
 }
 
 int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_result *r, const rs_trip_traj *tr,
-                      rs_diag *d)
+                      const rs_xy_chart *below, int n_below, rs_diag *d)
 {
     size_t n = tr->n;
     double *x = malloc((n ? n : 1) * sizeof *x), *y1 = malloc((n ? n : 1) * sizeof *y1),
@@ -349,7 +349,18 @@ int rs_trip_plot_traj(const char *path, const rs_trip_case *tc, const rs_trip_re
     for (int i = 0; i < n_ann; i++) ann_ptr[i] = ann[i];
     chart.n_annotations = n_ann;
     chart.annotations = ann_ptr;
-    int status = rs_plot_xy(path, &chart, d);
+    enum { MAX_PANELS = 4 };
+    rs_xy_chart panels[MAX_PANELS] = {chart};
+    int n_panels = 1;
+    for (int k = 0; k < n_below && n_panels < MAX_PANELS; k++) {
+        panels[n_panels] = below[k];
+        if (!(below[k].xmax > below[k].xmin)) {
+            panels[n_panels].xmin = chart.xmin;
+            panels[n_panels].xmax = chart.xmax;
+        }
+        n_panels++;
+    }
+    int status = rs_plot_xy_stack(path, panels, n_panels, d);
     free(x);
     free(y1);
     free(y2);

@@ -1,0 +1,113 @@
+# Plunger lifts against spindle speed (β = 20 rad/s², closed-form springs)
+# Written by rotspring; restyle freely.  Redraw from this folder:  gnuplot trip_flexible.gp
+# Another figure type: gnuplot -e "outfile='NAME.svg'" trip_flexible.gp  (.png, .svg or .pdf)
+# Data: trip_flexible.dat (the comments in it name the columns).
+
+# rotspring runs  gnuplot -c SCRIPT OUTFILE DATADIR
+if (ARGC >= 2) { outfile = ARG1; datadir = ARG2 }
+if (!exists("outfile")) outfile = 'trip_flexible.png'
+if (!exists("datadir")) datadir = '.'
+data = datadir.'/'.'trip_flexible.dat'
+figtype = strlen(outfile) > 4 ? outfile[strlen(outfile) - 2:] : 'png'
+if (figtype eq 'svg') {
+    set terminal svg size 1100,900 enhanced font 'DejaVu Sans,12' background 'white'
+} else {
+    if (figtype eq 'pdf') {
+        set terminal pdfcairo size 11in,9in enhanced font 'DejaVu Sans,12'
+    } else {
+        set terminal pngcairo size 1100,900 enhanced font 'DejaVu Sans,12'
+    }
+}
+set output outfile
+set encoding utf8
+set datafile missing '?'
+
+set multiplot
+
+# ---- panel 1 ----
+reset
+set encoding utf8
+set datafile missing '?'
+set size 1,0.5
+set origin 0,0.5
+set title 'Plunger lifts against spindle speed (β = 20 rad/s², closed-form springs)' noenhanced font ',13'
+set xlabel 'spindle speed [rpm]' noenhanced
+set ylabel 'displacement from rest [mm]' noenhanced
+set grid lc rgb '#dddddd'
+set mxtics 2
+set mytics 2
+set border lw 1.2
+set key at graph 0.02, graph 0.92 left top box lc rgb '#bbbbbb' spacing 1.2
+set xrange [3279.644863:3313.984089]
+set yrange [0:6.25]
+set label 'stage marks (Fig. 13a; stage = the motion from that speed on):' at graph 0.02, graph 0.57 tc rgb '#555555'
+set label '(a) at rest, from 3000.0 rpm' at graph 0.02, graph 0.520 noenhanced tc rgb '#555555'
+set label '← (a)' at graph 0.005, graph 0.96 tc rgb '#555555'
+set label '(b) tiny motion near onset, from 3299.3 rpm' at graph 0.02, graph 0.475 noenhanced tc rgb '#555555'
+set arrow from 3299.2673, graph 0 to 3299.2673, graph 1 nohead dt 3 lc rgb '#888888'
+set label '(b)' at 3299.2673, graph 0.930 offset 0.3,0 tc rgb '#555555'
+set label '(c) inner plunger travels, outer still, from 3302.1 rpm' at graph 0.02, graph 0.430 noenhanced tc rgb '#555555'
+set arrow from 3302.1382, graph 0 to 3302.1382, graph 1 nohead dt 3 lc rgb '#888888'
+set label '(c)' at 3302.1382, graph 0.895 offset 0.3,0 tc rgb '#555555'
+set label '(d) both fly out, from 3308.3 rpm' at graph 0.02, graph 0.385 noenhanced tc rgb '#555555'
+set arrow from 3308.3402, graph 0 to 3308.3402, graph 1 nohead dt 3 lc rgb '#888888'
+set label '(d)' at 3308.3402, graph 0.860 offset 0.3,0 tc rgb '#555555'
+set arrow from graph 0, first 1 to graph 1, first 1 nohead dt 2 lc rgb '#1f77b4'
+set label 'H = 1 mm: outer stroke, trip' at graph 0.30, first 1 left offset 0,0.6 tc rgb '#1f77b4'
+set arrow from graph 0, first 4 to graph 1, first 4 nohead dt 2 lc rgb '#d62728'
+set label 'x_max = 4 mm: inner plunger at the cavity top' at graph 0.99, first 4 right offset 0,0.6 noenhanced tc rgb '#d62728'
+set arrow from graph 0, first 5 to graph 1, first 5 nohead dt 2 lc rgb '#d62728'
+set label 'x_max + H' at graph 0.99, first 5 right offset 0,0.6 noenhanced tc rgb '#d62728'
+set label 'trip 3309.08 rpm' at 3309.0785, first 1 point pt 7 ps 1.6 lc rgb '#000000' right offset -1,-1
+plot \
+  data index 0 using 1:2 with lines lw 2.5 lc rgb '#1f77b4' title 'outer plunger lift q₁' noenhanced, \
+  data index 1 using 1:2 with lines lw 2.5 lc rgb '#d62728' title 'inner plunger lift q₁ + q₂' noenhanced
+
+# ---- panel 2 ----
+reset
+set encoding utf8
+set datafile missing '?'
+set size 1,0.25
+set origin 0,0.25
+set title 'Spring seat forces, flexible springs (24 elements each)' noenhanced font ',13'
+set xlabel 'spindle speed [rpm]' noenhanced
+set ylabel 'seat force [N]' noenhanced
+set grid lc rgb '#dddddd'
+set mxtics 2
+set mytics 2
+set border lw 1.2
+set key at screen 0.99, graph 1 right top box lc rgb '#bbbbbb' spacing 1.2
+set xrange [3279.644863:3313.984089]
+set lmargin at screen 0.08
+set rmargin at screen 0.64
+plot \
+  data index 2 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'outer spring, on the outer plunger' noenhanced, \
+  data index 3 using 1:2 with lines lw 2 dt 2 lc rgb '#1f77b4' title 'outer spring, on the bushing' noenhanced, \
+  data index 4 using 1:2 with lines lw 2 lc rgb '#d62728' title 'inner spring, on the inner plunger' noenhanced, \
+  data index 5 using 1:2 with lines lw 2 dt 2 lc rgb '#d62728' title 'inner spring, on the back cover' noenhanced
+
+# ---- panel 3 ----
+reset
+set encoding utf8
+set datafile missing '?'
+set size 1,0.25
+set origin 0,0
+set title 'The same against time: the surge after the inner plunger''s impact' noenhanced font ',13'
+set xlabel 'time from the impact [ms]' noenhanced
+set ylabel 'seat force [N]' noenhanced
+set grid lc rgb '#dddddd'
+set mxtics 2
+set mytics 2
+set border lw 1.2
+set key top left box lc rgb '#bbbbbb' spacing 1.2
+set xrange [-2:4.655128581]
+set lmargin at screen 0.08
+set rmargin at screen 0.64
+unset key
+set arrow from 0, graph 0 to 0, graph 1 nohead dt 3 lc rgb '#888888'
+plot \
+  data index 6 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'outer spring, on the outer plunger' noenhanced, \
+  data index 7 using 1:2 with lines lw 2 dt 2 lc rgb '#1f77b4' title 'outer spring, on the bushing' noenhanced, \
+  data index 8 using 1:2 with lines lw 2 lc rgb '#d62728' title 'inner spring, on the inner plunger' noenhanced, \
+  data index 9 using 1:2 with lines lw 2 dt 2 lc rgb '#d62728' title 'inner spring, on the back cover' noenhanced
+unset multiplot
