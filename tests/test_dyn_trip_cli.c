@@ -7,19 +7,6 @@
 
 #include "rs_test.h"
 
-static char *read_all(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    rewind(f);
-    char *buf = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (buf) buf[fread(buf, 1, (size_t)n, f)] = '\0';
-    fclose(f);
-    return buf;
-}
-
 /* The flexible case prints both trip speeds; its quasi-static one is the
  * shipped closed-form case's simulated trip speed to the last digit; the
  * surge frequencies are the bars' pi sqrt(k/m_s) / 2 pi to their FE error. */
@@ -59,7 +46,7 @@ START_TEST(trip_flexible_summary)
     char gp[512], dat[512];
     snprintf(gp, sizeof gp, "%s/f.gp", dir);
     snprintf(dat, sizeof dat, "%s/f.dat", dir);
-    char *script = read_all(gp), *data = read_all(dat);
+    char *script = rs_test_read_file(gp, NULL), *data = rs_test_read_file(dat, NULL);
     ck_assert(script && data);
     ck_assert_ptr_nonnull(strstr(script, "set multiplot"));
     ck_assert_ptr_nonnull(strstr(script, "time from the impact [ms]"));
