@@ -199,6 +199,50 @@ START_TEST(test_damping_dissipates)
 END_TEST
 
 /* Bad parameters name their field. */
+/* A spring hanging at rest between fixed seats (omega = 0, the hole pointing
+ * down: start_angle = pi, gravity along +z): the bar under its own weight
+ * has the exact deflection u(z) = m_s g z (l - z) / (2 k l^2) over the
+ * installed span l, and the consistent-load FE bar is nodally exact; the
+ * seats carry the precompression -+ half the weight.  CVODE keeps it there. */
+START_TEST(test_hanging_bar_own_weight)
+{
+    rs_spring sp = rs_test_inner_spring();
+    double g = 9.80665, l = sp.installed_length, pre = sp.rate * (sp.free_length - l);
+    rs_dyn_params p = {0};
+    p.n_q = 1;
+    p.n_springs = 1;
+    p.spring[0] = (rs_dyn_spring){sp.rate, sp.mass, sp.free_length, 12, 1.0, 0.02,
+                                  {0.0, 0, {0}, {0}}, {l, 0, {0}, {0}}};
+    p.gravity = g;
+    p.start_angle = RS_PI;
+    rs_diag *d = rs_diag_alloc();
+    rs_dyn *s = rs_dyn_alloc(&p, d);
+    ck_assert_ptr_nonnull(s);
+    rs_dyn_lock(s, 0, 1);
+    double q0 = 0.0, x[16];
+    ck_assert_int_eq(rs_dyn_size(s), 12);
+    ck_assert_int_eq(rs_dyn_start(s, 0.0, &q0, NULL), RS_OK);
+    ck_assert_int_eq(rs_dyn_advance(s, 0.05), RS_OK);
+    rs_dyn_state(s, x, NULL);
+    double umax = sp.mass * g / (8.0 * sp.rate), err = 0.0;
+    for (int k = 1; k < 12; k++) {
+        double z = l * k / 12.0, u = sp.mass * g * z * (l - z) / (2.0 * sp.rate * l * l);
+        err = fmax(err, fabs(x[k] - z - u));
+    }
+    double c_in, c_out;
+    rs_dyn_seat_forces(s, 0, &c_in, &c_out);
+    if (verbose())
+        printf("hanging bar: midspan sag %.6e m, max nodal error %.3e m; seats %.9g %.9g N against %.9g %.9g N\n",
+               umax, err, c_in, c_out, pre - 0.5 * sp.mass * g, pre + 0.5 * sp.mass * g);
+    ck_assert(umax > 1e-7);
+    ck_assert_msg(err < 1e-6 * umax, "nodal error %g against sag %g", err, umax);
+    ck_assert(fabs(c_in - (pre - 0.5 * sp.mass * g)) < 1e-9 * pre);
+    ck_assert(fabs(c_out - (pre + 0.5 * sp.mass * g)) < 1e-9 * pre);
+    rs_dyn_free(s);
+    rs_diag_free(d);
+}
+END_TEST
+
 START_TEST(test_bad_input)
 {
     rs_diag *d = rs_diag_alloc();
@@ -228,6 +272,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_static_seat_forces_closed_form);
     tcase_add_test(tc, test_energy_constant_speed);
     tcase_add_test(tc, test_damping_dissipates);
+    tcase_add_test(tc, test_hanging_bar_own_weight);
     tcase_add_test(tc, test_bad_input);
     suite_add_tcase(s, tc);
     return s;

@@ -106,6 +106,35 @@ START_TEST(test_massless_springs)
 }
 END_TEST
 
+/* Gravity on a horizontal shaft (cases/trip_gravity.cfg: 9.80665 m/s^2,
+ * start angle 0): the plungers' and springs' weight along the hole and
+ * across it follow the shaft angle in both models, and the inner plunger
+ * rattles on its seat once per revolution before the onset (docs/trip.md
+ * 11.3).  As m_s -> 0 the flexible run tends to the quasi-static one. */
+START_TEST(test_gravity_massless_springs)
+{
+    double scale[3] = {1.0, 0.1, 0.01}, diff[3];
+    for (int i = 0; i < 3; i++) {
+        rs_test_design g;
+        rs_test_design_init(&g, 20.0, 0);
+        g.s1.mass *= scale[i];
+        g.s2.mass *= scale[i];
+        g.p.env.gravity = 9.80665;
+        g.p.env.spring_mass[0] = g.s1.mass;
+        g.p.env.spring_mass[1] = g.s2.mass;
+        pair a = run_pair(&g, 16, 0.005);
+        diff[i] = fabs(a.flex - a.quasi) / RS_RPM;
+        if (verbose())
+            printf("gravity, m_s x %.2f: flexible %.5f rpm, quasi-static %.5f rpm, |difference| %.5f rpm; "
+                   "%ld impacts\n", scale[i], a.flex / RS_RPM, a.quasi / RS_RPM, diff[i], a.r.n_impacts);
+        ck_assert(a.r.n_impacts > 1); /* the rattle on the seat happened */
+        rs_dyn_trip_result_free(&a.r);
+    }
+    ck_assert(diff[1] < diff[0] && diff[2] < diff[1]);
+    ck_assert(diff[2] < 0.01);
+}
+END_TEST
+
 /* The flexible trip speed converges as the elements grow. */
 START_TEST(test_element_convergence)
 {
@@ -215,6 +244,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_design_trip);
     tcase_add_test(tc, test_beta_to_zero);
     tcase_add_test(tc, test_massless_springs);
+    tcase_add_test(tc, test_gravity_massless_springs);
     tcase_add_test(tc, test_element_convergence);
     tcase_add_test(tc, test_seat_lifts_off);
     tcase_add_test(tc, test_flooded);

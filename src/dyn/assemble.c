@@ -1,11 +1,20 @@
 /* assemble.c: generalised matrices and forces of bodies and bar springs in the rotating frame */
 /* SPDX-License-Identifier: MIT */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "dyn_impl.h"
 
 double dyn_omega(const rs_dyn *s, double t) { return s->p.omega_0 + s->p.beta * t; }
+
+/* As src/trip/environment.c: at angle 0 the hole's outward direction points up. */
+double dyn_g_along(const rs_dyn *s, double t)
+{
+    const rs_dyn_params *p = &s->p;
+    if (!(p->gravity > 0.0)) return p->g_along;
+    return p->g_along - p->gravity * cos(p->start_angle + p->omega_0 * t + 0.5 * p->beta * t * t);
+}
 
 static double buoy(double b) { return b == 0.0 ? 1.0 : b; }
 
@@ -47,7 +56,7 @@ static void scatter(const rs_dyn_place *pl, double fz, double *f)
 void dyn_forces(const rs_dyn *s, double t, const double *x, const double *v, double *f)
 {
     const rs_dyn_params *p = &s->p;
-    double w = dyn_omega(s, t), w2 = w * w, e = p->axis_offset, g = p->g_along;
+    double w = dyn_omega(s, t), w2 = w * w, e = p->axis_offset, g = dyn_g_along(s, t);
     memset(f, 0, (size_t)s->n * sizeof *f);
     for (int b = 0; b < p->n_bodies; b++) {
         const rs_dyn_body *bd = &p->body[b];

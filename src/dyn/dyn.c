@@ -49,6 +49,9 @@ static int check(const rs_dyn_params *p, rs_diag *d)
     if (!isfinite(p->omega_0) || p->omega_0 < 0.0) BAD("spindle.start", "must be >= 0");
     if (!isfinite(p->beta) || p->beta < 0.0) BAD("spindle.acceleration", "must be >= 0");
     if (!isfinite(p->axis_offset) || !isfinite(p->g_along)) BAD("environment", "offset and gravity must be finite");
+    if (!(p->gravity >= 0.0) || !isfinite(p->gravity) || !isfinite(p->start_angle))
+        BAD("environment.gravity", "gravity must be >= 0 and the start angle finite");
+    if (!(p->max_step >= 0.0) || !isfinite(p->max_step)) BAD("simulation.max_step", "must be >= 0");
     if (!(p->rtol >= 0.0 && p->rtol < 1e-2)) BAD("simulation.rtol", "must be in (0, 1e-2)");
 #undef BAD
     return bad ? RS_ERR_INPUT : RS_OK;
@@ -237,7 +240,8 @@ rs_dyn *rs_dyn_alloc(const rs_dyn_params *p, rs_diag *d)
     if (CVodeInit(s->cv, rhs, 0.0, s->y) != CV_SUCCESS || CVodeSetUserData(s->cv, s) != CV_SUCCESS ||
         CVodeSVtolerances(s->cv, s->p.rtol, s->atol) != CV_SUCCESS ||
         CVodeSetLinearSolver(s->cv, s->newton, NULL) != CV_SUCCESS ||
-        CVodeSetMaxNumSteps(s->cv, 1000000) != CV_SUCCESS) {
+        CVodeSetMaxNumSteps(s->cv, 1000000) != CV_SUCCESS ||
+        (s->p.max_step > 0.0 && CVodeSetMaxStep(s->cv, s->p.max_step) != CV_SUCCESS)) {
         rs_diag_error(d, NULL, 0, "flexible", "CVODE setup failed");
         rs_dyn_free(s);
         return NULL;
@@ -352,7 +356,7 @@ double rs_dyn_energy(const rs_dyn *s)
     const rs_dyn_params *p = &s->p;
     int n = s->n;
     const double *x = N_VGetArrayPointer(s->y), *v = x + n;
-    double w = dyn_omega(s, s->t), w2 = w * w, e = p->axis_offset, g = p->g_along;
+    double w = dyn_omega(s, s->t), w2 = w * w, e = p->axis_offset, g = dyn_g_along(s, s->t);
     double h = rs_dyn_kinetic(s, v);
     for (int b = 0; b < p->n_bodies; b++) {
         const rs_dyn_body *bd = &p->body[b];
@@ -385,7 +389,7 @@ void rs_dyn_seat_forces(rs_dyn *s, int i, double *c_in, double *c_out)
     N_Vector yd = s->ydot;
     rhs(s->t, s->y, yd, s); /* the accelerations; a failure leaves them as they are */
     const double *x = N_VGetArrayPointer(s->y), *v = x + n, *acc = N_VGetArrayPointer(yd) + n;
-    double w = dyn_omega(s, s->t), w2 = w * w, e = s->p.axis_offset, g = s->p.g_along;
+    double w = dyn_omega(s, s->t), w2 = w * w, e = s->p.axis_offset, g = dyn_g_along(s, s->t);
     double ke = sp->rate * ne, h0 = sp->free_length / ne, me = sp->mass / ne, ce = s->alpha[i] * ke;
     double bs = sp->buoyancy == 0.0 ? 1.0 : sp->buoyancy;
     for (int end = 0; end < 2; end++) {

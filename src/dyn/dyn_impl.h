@@ -47,6 +47,8 @@ struct rs_dyn {
 
 /* Spin speed at time t. */
 double dyn_omega(const rs_dyn *s, double t);
+/* Gravity along the hole at time t [m/s^2]. */
+double dyn_g_along(const rs_dyn *s, double t);
 /* Position and velocity of node k of spring i at state (x, v) (v may be NULL). */
 void dyn_node(const rs_dyn *s, int i, int k, const double *x, const double *v, double *z, double *zd);
 /* Generalised forces at (t, x, v): elastic, damping, centrifugal at the

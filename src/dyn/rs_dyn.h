@@ -71,6 +71,10 @@ typedef struct rs_dyn_params {
     double omega_0, beta;                   /* spindle [rad/s], [rad/s^2] */
     double axis_offset;                     /* e: every radius is z + e [m] */
     double g_along;                         /* gravity along the hole, constant [m/s^2] */
+    /* a horizontal shaft (docs/trip.md 11.3): gravity g along the hole is
+     * -g cos theta(t), theta = start_angle + omega_0 t + beta t^2/2 (0: none) */
+    double gravity, start_angle;            /* [m/s^2], [rad] */
+    double max_step;                        /* CVODE's largest step [s]; 0 = none */
     double rtol;                            /* CVODE relative tolerance; 0 = 1e-8 */
 } rs_dyn_params;
 
@@ -162,8 +166,9 @@ double rs_dyn_surge_omega(const rs_dyn_spring *sp);
  * through zero and lands (inelastically) when its gap closes.  Verified: the
  * monotone sequences (each plunger leaves its seat once); the others run but
  * are not verified (docs/trip.md 14.6).  Oil (buoyancy of plungers and
- * springs, film drag) and the axis offset as in docs/trip.md 11; gravity is
- * not modelled (refused by rs_dyn_trip_check). */
+ * springs, film drag), the axis offset and gravity as in docs/trip.md 11,
+ * the along-hole and tangential components following the shaft angle
+ * (docs/trip.md 11.3, 14). */
 #define RS_DYN_DEFAULT_ELEMENTS 24
 #define RS_DYN_DEFAULT_DAMPING 0.005
 typedef struct rs_dyn_flexible {

@@ -43,15 +43,17 @@ static int dir_of(int m) { return m == SLIDE_OUT ? 1 : m == SLIDE_IN ? -1 : 0; }
 
 static double omega_at(const rs_trip_params *p, double t) { return p->omega_0 + p->beta * t; }
 
-/* Tangential wall loads (docs/trip.md T4 and 11.1: the Euler load buoyant,
- * the Coriolis load not; no gravity). */
+/* Tangential wall loads (docs/trip.md T4 and 11.1: the Euler load and
+ * gravity's tangential component buoyant, the Coriolis load not), as
+ * trip_eval_forces does for the quasi-static springs. */
 static void normal_forces(const flex *F, double t, const double *x, const double *v, double N[2])
 {
     const rs_trip_params *p = F->p;
     double w = omega_at(p, t), e = p->env.axis_offset;
+    double g_tan = p->env.gravity > 0.0 ? p->env.gravity * sin(rs_trip_shaft_angle(p, t)) : 0.0;
     double rho1 = p->d_1 + e + x[Q1], rho2 = p->r_0 + e + x[Q1] + x[Q2];
-    N[Q2] = p->m_h2 * (F->b[Q2] * p->beta * rho2 + 2.0 * w * (v[Q1] + v[Q2]));
-    N[Q1] = p->m_h1 * (F->b[Q1] * p->beta * rho1 + 2.0 * w * v[Q1]) + N[Q2];
+    N[Q2] = p->m_h2 * (F->b[Q2] * (p->beta * rho2 - g_tan) + 2.0 * w * (v[Q1] + v[Q2]));
+    N[Q1] = p->m_h1 * (F->b[Q1] * (p->beta * rho1 - g_tan) + 2.0 * w * v[Q1]) + N[Q2];
 }
 
 static double mu_of(const flex *F, int j) { return j == Q1 ? F->p->mu_1 : F->p->mu_2; }
@@ -268,8 +270,7 @@ static double surge_hz(const rs_spring *sp, const rs_dyn_flexible *fx, rs_diag *
 int rs_dyn_trip_check(const rs_trip_params *p, const rs_dyn_flexible *fx, rs_diag *d)
 {
     int bad = 0;
-    const char *why = "is not modelled with spring_model = \"flexible\" (docs/trip.md 14): use \"closed_form\"";
-    if (p->env.gravity > 0.0) rs_diag_error(d, NULL, 0, "environment.gravity", "%s", why), bad = 1;
+    (void)p;
     if (fx->elements != 0 && (fx->elements < 2 || fx->elements > RS_DYN_MAX_ELEMENTS))
         rs_diag_error(d, NULL, 0, "flexible.elements", "must be 2..%d (got %d)", RS_DYN_MAX_ELEMENTS,
                       fx->elements), bad = 1;
@@ -332,6 +333,12 @@ int rs_dyn_trip_run(const rs_trip_params *p, const rs_spring *outer, const rs_sp
     q.omega_0 = p->omega_0;
     q.beta = p->beta;
     q.axis_offset = p->env.axis_offset;
+    /* gravity along the hole follows the shaft angle (the plungers' and the
+     * bars' weight, src/trip/environment.c); the step is kept below 1/32 of
+     * a revolution as sim.c does */
+    q.gravity = p->env.gravity;
+    q.start_angle = p->env.start_angle;
+    if (p->env.gravity > 0.0) q.max_step = 2.0 * RS_PI / fmax(p->omega_end, p->omega_0) / 32.0;
     q.rtol = p->rtol;
     rs_dyn *s = F.s = rs_dyn_alloc(&q, d);
     if (!s) return r->status;
