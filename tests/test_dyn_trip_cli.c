@@ -7,6 +7,48 @@
 
 #include "rs_test.h"
 
+/* Rows and y range of block `index` of a figure's .dat ("# index N: ..." then "x y" rows). */
+static int dat_block(const char *data, int index, double *lo, double *hi)
+{
+    char tag[32];
+    snprintf(tag, sizeof tag, "# index %d:", index);
+    const char *p = strstr(data, tag);
+    int rows = 0;
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (p = p ? strchr(p, '\n') : NULL; p && p[1] && p[1] != '\n' && strncmp(p + 1, "# index", 7);
+         p = strchr(p + 1, '\n')) {
+        double x, y;
+        if (sscanf(p + 1, "%lf %lf", &x, &y) != 2) continue;
+        rows++;
+        *lo = fmin(*lo, y);
+        *hi = fmax(*hi, y);
+    }
+    return rows;
+}
+
+/* Range of column col of a CSV with a header line. */
+static int csv_column(const char *path, int col, double *lo, double *hi)
+{
+    FILE *f = fopen(path, "r");
+    char line[4096];
+    int rows = 0;
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    if (!f || !fgets(line, sizeof line, f)) return f ? fclose(f), 0 : 0;
+    while (fgets(line, sizeof line, f)) {
+        char *c = line;
+        for (int k = 0; k < col && c; k++) c = strchr(c, ',') ? strchr(c, ',') + 1 : NULL;
+        if (!c) continue;
+        double v = strtod(c, NULL);
+        rows++;
+        *lo = fmin(*lo, v);
+        *hi = fmax(*hi, v);
+    }
+    fclose(f);
+    return rows;
+}
+
 /* The flexible case prints both trip speeds; its quasi-static one is the
  * shipped closed-form case's simulated trip speed to the last digit; the
  * surge frequencies are the bars' pi sqrt(k/m_s) / 2 pi to their FE error. */
@@ -52,6 +94,19 @@ START_TEST(trip_flexible_summary)
     ck_assert_ptr_nonnull(strstr(script, "time from the impact [ms]"));
     ck_assert_ptr_nonnull(strstr(script, "data index 9 using 1:2"));
     ck_assert_ptr_nonnull(strstr(data, "# index 9: inner spring, on the back cover"));
+    /* the speed panel (blocks 2-5) is thinned to a few thousand points, yet
+     * each curve keeps the extremes of every CVODE step (FILE_springs.csv,
+     * columns 6-9 in the same order); the time panel (6-9) has its window */
+    for (int k = 0; k < 4; k++) {
+        double lo, hi, clo, chi, tlo, thi;
+        int rows = dat_block(data, 2 + k, &lo, &hi), steps = csv_column(csv_springs, 6 + k, &clo, &chi);
+        int rows_t = dat_block(data, 6 + k, &tlo, &thi);
+        ck_assert_msg(rows > 100 && rows <= 3000 && steps > 10 * rows, "block %d: %d rows, %d steps", 2 + k, rows,
+                      steps);
+        ck_assert_msg(rows_t > 100 && rows_t < steps, "block %d: %d rows", 6 + k, rows_t);
+        ck_assert_msg(fabs(lo - clo) < 1e-6 * fabs(clo) && fabs(hi - chi) < 1e-6 * fabs(chi),
+                      "block %d: %g..%g against every step's %g..%g", 2 + k, lo, hi, clo, chi);
+    }
     free(script);
     free(data);
     char why[512], header[16][256];

@@ -100,7 +100,7 @@ set mxtics 2
 set mytics 2
 set border lw 1.2
 set key top left box lc rgb '#bbbbbb' spacing 1.2
-set xrange [-2:4.655128581]
+set xrange [-2:4.655128592]
 set lmargin at screen 0.08
 set rmargin at screen 0.64
 unset key

@@ -127,29 +127,101 @@ static double impact_time(const rs_dyn_trip_result *fr)
     return -1.0;
 }
 
+/* force k of the figure: 0/1 the outer spring on its plunger / bushing, 2/3 the inner on its plunger / cover */
+static double seat_force(const rs_dyn_trip_sample *s, int k) { return k % 2 ? s->c_out[k / 2] : s->c_in[k / 2]; }
+
+/* The samples a figure needs: every one with t_lo <= t <= t_hi (where the
+ * surge is drawn in full), and outside it the first, last and extreme
+ * samples of each force in chunks of consecutive samples: at most 1/250 of
+ * the run each, ended early where a force moves by 1/500 of the largest
+ * (so the curves keep their shape), and every peak and dip stays.  Returns
+ * how many indices went to keep. */
+static size_t plot_samples(const rs_dyn_trip_result *fr, double t_lo, double t_hi, size_t *keep)
+{
+    size_t n = fr->n_samples, m = 0, chunk = n / 250 + 1;
+    double big = 0.0;
+    for (size_t i = 0; i < n; i++)
+        for (int k = 0; k < 4; k++) big = fmax(big, fabs(seat_force(&fr->samples[i], k)));
+    double tol = big / 500.0;
+    for (size_t i = 0; i < n;) {
+        const rs_dyn_trip_sample *s = &fr->samples[i];
+        if (s->t >= t_lo && s->t <= t_hi) {
+            keep[m++] = i++;
+            continue;
+        }
+        size_t j = i, pick[10];
+        int np = 0;
+        for (; j < n && j < i + chunk && !(fr->samples[j].t >= t_lo && fr->samples[j].t <= t_hi); j++) {
+            int moved = 0;
+            for (int k = 0; k < 4; k++) moved |= fabs(seat_force(&fr->samples[j], k) - seat_force(s, k)) > tol;
+            if (moved && j > i) break;
+        }
+        pick[np++] = i;
+        for (int k = 0; k < 4; k++) {
+            size_t lo = i, hi = i;
+            for (size_t a = i; a < j; a++) {
+                double c = seat_force(&fr->samples[a], k);
+                if (c < seat_force(&fr->samples[lo], k)) lo = a;
+                if (c > seat_force(&fr->samples[hi], k)) hi = a;
+            }
+            pick[np++] = lo;
+            pick[np++] = hi;
+        }
+        pick[np++] = j - 1;
+        for (size_t a = i; a < j; a++) /* in order, each once */
+            for (int k = 0; k < np; k++)
+                if (pick[k] == a) {
+                    keep[m++] = a;
+                    break;
+                }
+        i = j;
+    }
+    return m;
+}
+
 /* Fig. 13a with two panels under it (docs/trip.md 14.5): the spring end
  * forces against the spindle speed (Fig. 13a's zoom), and against the time
- * from the inner plunger's impact, where the surge it starts is visible. */
+ * from the inner plunger's impact, where the surge it starts is visible.
+ * The speed panel draws the samples plot_samples keeps; the time panel every
+ * sample in its window. */
 int rs_cli_trip_flex_plot(const char *path, const rs_trip_case *tc, const rs_trip_result *quasi,
                           const rs_trip_traj *traj, const rs_dyn_trip_result *fr, rs_diag *d)
 {
     size_t n = fr->n_samples;
-    double *x = malloc((n + 1) * sizeof *x), *xt = malloc((n + 1) * sizeof *xt), *y[4];
-    int status = x && xt ? RS_OK : RS_ERR_NOMEM;
+    size_t *keep = malloc((n + 1) * sizeof *keep);
+    double *x = malloc((n + 1) * sizeof *x), *xt = malloc((n + 1) * sizeof *xt), *y[4], *yt[4];
+    int status = keep && x && xt ? RS_OK : RS_ERR_NOMEM;
     for (int k = 0; k < 4; k++) {
         y[k] = malloc((n + 1) * sizeof *y[k]);
-        if (!y[k]) status = RS_ERR_NOMEM;
+        yt[k] = malloc((n + 1) * sizeof *yt[k]);
+        if (!y[k] || !yt[k]) status = RS_ERR_NOMEM;
     }
     if (status == RS_OK) {
-        double t_imp = impact_time(fr);
+        double t_imp = impact_time(fr), t0 = t_imp >= 0.0 ? t_imp : fr->t_trip;
+        /* the time panel: 2 ms before the impact to just after the trip (without an impact: the last 20 ms) */
+        double tmin = t_imp >= 0.0 ? -2.0 : -20.0, tmax = 1e3 * (fr->t_trip - t0) + 0.5;
+        size_t m = plot_samples(fr, t0 + 1e-3 * tmin, t0 + 1e-3 * tmax, keep), mt = 0;
+        for (size_t a = 0; a < m; a++) {
+            const rs_dyn_trip_sample *s = &fr->samples[keep[a]];
+            x[a] = RPM(s->omega);
+            y[0][a] = s->c_in[0];
+            y[1][a] = s->c_out[0];
+            y[2][a] = s->c_in[1];
+            y[3][a] = s->c_out[1];
+        }
         for (size_t i = 0; i < n; i++) {
             const rs_dyn_trip_sample *s = &fr->samples[i];
-            x[i] = RPM(s->omega);
-            xt[i] = 1e3 * (s->t - (t_imp >= 0.0 ? t_imp : fr->t_trip));
-            y[0][i] = s->c_in[0];
-            y[1][i] = s->c_out[0];
-            y[2][i] = s->c_in[1];
-            y[3][i] = s->c_out[1];
+            double tm = 1e3 * (s->t - t0);
+            /* the window and one sample either side of it, so the lines reach its edges */
+            int near = (i + 1 < n && 1e3 * (fr->samples[i + 1].t - t0) >= tmin) &&
+                       (i == 0 || 1e3 * (fr->samples[i - 1].t - t0) <= tmax);
+            if (!near) continue;
+            xt[mt] = tm;
+            yt[0][mt] = s->c_in[0];
+            yt[1][mt] = s->c_out[0];
+            yt[2][mt] = s->c_in[1];
+            yt[3][mt] = s->c_out[1];
+            mt++;
         }
         static const char *const names[4] = {"outer spring, on the outer plunger", "outer spring, on the bushing",
                                              "inner spring, on the inner plunger", "inner spring, on the back cover"};
@@ -157,8 +229,8 @@ int rs_cli_trip_flex_plot(const char *path, const rs_trip_case *tc, const rs_tri
                                               "lines lw 2 lc rgb '#d62728'", "lines lw 2 dt 2 lc rgb '#d62728'"};
         rs_xy_series by_speed[4], by_time[4];
         for (int k = 0; k < 4; k++) {
-            by_speed[k] = (rs_xy_series){names[k], (int)n, x, y[k], styles[k], 0};
-            by_time[k] = (rs_xy_series){names[k], (int)n, xt, y[k], styles[k], 0};
+            by_speed[k] = (rs_xy_series){names[k], (int)m, x, y[k], styles[k], 0};
+            by_time[k] = (rs_xy_series){names[k], (int)mt, xt, yt[k], styles[k], 0};
         }
         char title[2][256];
         snprintf(title[0], sizeof title[0], "Spring seat forces, flexible springs (%d elements each)", fr->elements);
@@ -172,15 +244,13 @@ int rs_cli_trip_flex_plot(const char *path, const rs_trip_case *tc, const rs_tri
             {title[0], "spindle speed [rpm]", "seat force [N]", NULL, "at screen 0.99, graph 1 right top", 4, by_speed, 1,
              frame, 0, 0},
             {title[1], "time from the impact [ms]", "seat force [N]", NULL, NULL, 4, by_time, 2, mark,
-             -2.0, 0.0},
+             tmin, tmax},
         };
-        /* the time panel: 2 ms before the impact to just after the trip (without an impact: the last 20 ms) */
-        below[1].xmax = 1e3 * (fr->t_trip - (t_imp >= 0.0 ? t_imp : fr->t_trip)) + 0.5;
-        if (t_imp < 0.0) below[1].xmin = -20.0;
         status = rs_trip_plot_traj(path, tc, quasi, traj, below, 2, d);
     }
+    free(keep);
     free(x);
     free(xt);
-    for (int k = 0; k < 4; k++) free(y[k]);
+    for (int k = 0; k < 4; k++) free(y[k]), free(yt[k]);
     return status;
 }
