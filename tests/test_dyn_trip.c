@@ -236,6 +236,76 @@ START_TEST(test_seat_lifts_off)
 }
 END_TEST
 
+/* A seat that unloads and loads again: test_seat_lifts_off's design at a
+ * constant speed just below the bushing seat's closed-form lift-off, with
+ * gravity.  The outer spring's bushing force is the rotating closed form
+ * plus half its weight along the hole, c_out(t) = c_cf(omega) - m_s g/2
+ * cos theta(t) (the uniform load splits evenly between the seats), so with
+ * the hole starting down (theta = pi) the seat lifts off where
+ * cos theta = c_cf / (m_s g / 2) and lands again half a revolution later
+ * with a gap closing at speed: an inelastic landing, the plungers held
+ * seated (no plunger impact), so all of the reported loss is the landings'. */
+START_TEST(test_seat_lifts_off_and_lands)
+{
+    rs_test_design g;
+    rs_test_design_init(&g, 0.0, 0);
+    g.s1.free_length = 42.5e-3;
+    g.s2.installed_length = 30e-3;
+    g.p.z2_out = 36e-3;
+    g.p.d_1 = -10e-3;
+    double grav = 9.80665, half_weight = 0.5 * g.s1.mass * grav, ci, co;
+    /* the speed where the closed form leaves half of half the weight on the seat */
+    double lo = 300.0, hi = 380.0;
+    for (int i = 0; i < 100; i++) {
+        double mid = 0.5 * (lo + hi);
+        rs_rotating_end_forces(g.s1.rate, g.s1.mass, g.s1.free_length - (g.p.z1_out - g.p.z1_in), g.p.z1_in,
+                               g.p.z1_out, mid, &ci, &co);
+        if (co > 0.5 * half_weight)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double w = lo;
+    rs_rotating_end_forces(g.s1.rate, g.s1.mass, g.s1.free_length - (g.p.z1_out - g.p.z1_in), g.p.z1_in,
+                           g.p.z1_out, w, &ci, &co);
+    g.p.omega_0 = w;
+    g.p.omega_end = 1.01 * w; /* the ramp's end, never reached at beta = 0 */
+    g.p.beta = 0.0;
+    g.p.t_end = 2.2 * 2.0 * RS_PI / w; /* two revolutions */
+    g.p.env.gravity = grav;
+    g.p.env.start_angle = RS_PI;
+    g.p.env.spring_mass[0] = g.s1.mass;
+    g.p.env.spring_mass[1] = g.s2.mass;
+    double theta_lift = 2.0 * RS_PI - acos(co / half_weight), t_lift = (theta_lift - RS_PI) / w;
+    rs_diag *d = rs_diag_alloc();
+    rs_trip *t = rs_trip_alloc(&g.p, d);
+    if (!t) rs_diag_print(d, stderr);
+    ck_assert_ptr_nonnull(t);
+    rs_dyn_flexible fx = {16, 0.005};
+    rs_dyn_trip_result r;
+    int st = rs_dyn_trip_run(rs_trip_get_params(t), &g.s1, &g.s2, &fx, &r, d);
+    if (st != RS_NO_TRIP) rs_diag_print(d, stderr);
+    ck_assert_int_eq(st, RS_NO_TRIP);
+    double t_open = -1.0;
+    for (size_t i = 0; i < r.n_samples && t_open < 0.0; i++)
+        if (fabs(r.samples[i].c_out[0]) < 1e-9) t_open = r.samples[i].t;
+    if (verbose())
+        printf("seat lift-off with gravity at %.4f rad/s: first open at %.6f ms (closed form %.6f ms, angle %.3f "
+               "against %.3f deg); %ld lift-offs, %ld landings, %ld plunger impacts, %.6g J lost\n",
+               w, 1e3 * t_open, 1e3 * t_lift, (RS_PI + w * t_open) * 180.0 / RS_PI, theta_lift * 180.0 / RS_PI,
+               r.n_liftoffs, r.n_landings, r.n_impacts, r.impact_loss);
+    ck_assert(r.liftoff);
+    ck_assert_int_eq(r.first_liftoff_end, 1); /* outer spring, on the bushing */
+    ck_assert_msg(fabs(w * (t_open - t_lift)) < 0.5 * RS_PI / 180.0, "lift-off %g s against %g s", t_open, t_lift);
+    ck_assert(r.n_landings >= 1);
+    ck_assert_int_eq(r.n_impacts, 0);
+    ck_assert(r.impact_loss > 0.0);
+    rs_dyn_trip_result_free(&r);
+    rs_trip_free(t);
+    rs_diag_free(d);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip");
@@ -247,6 +317,7 @@ static Suite *suite(void)
     tcase_add_test(tc, test_gravity_massless_springs);
     tcase_add_test(tc, test_element_convergence);
     tcase_add_test(tc, test_seat_lifts_off);
+    tcase_add_test(tc, test_seat_lifts_off_and_lands);
     tcase_add_test(tc, test_flooded);
     suite_add_tcase(s, tc);
     return s;
