@@ -180,7 +180,7 @@ static int eval_sample(void *vctx, int thread, long i, const double *x, double *
     rs_cli_study *c = vctx;
     rs_diag *d = c->diag[thread];
     rs_diag_set_locator(d, NULL, NULL);
-    memset(d, 0, sizeof *d);
+    rs_diag_clear(d);
     int n = c->base->n_tolerances;
     char values[RS_TRIP_MAX_TOLERANCES][96];
     rs_case_override ov[RS_TRIP_MAX_TOLERANCES];

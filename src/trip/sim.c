@@ -450,9 +450,9 @@ static void track(rs_trip *T, rs_trip_result *r, const int was_seated[2], const 
 
 /* ---- object ------------------------------------------------------------------ */
 
-void rs_trip_free(rs_trip *T)
+/* the CVODE workspace (cvode_create), all pointers back to NULL */
+static void cvode_free(rs_trip *T)
 {
-    if (!T) return;
     if (T->cv) CVodeFree(&T->cv);
     if (T->ls) SUNLinSolFree(T->ls);
     if (T->A) SUNMatDestroy(T->A);
@@ -460,6 +460,15 @@ void rs_trip_free(rs_trip *T)
     if (T->yt) N_VDestroy(T->yt);
     if (T->atol) N_VDestroy(T->atol);
     if (T->sun) SUNContext_Free(&T->sun);
+    T->ls = NULL;
+    T->A = NULL;
+    T->y = T->yt = T->atol = NULL;
+}
+
+void rs_trip_free(rs_trip *T)
+{
+    if (!T) return;
+    cvode_free(T);
     free(T);
 }
 
@@ -559,43 +568,8 @@ rs_trip *rs_trip_alloc(const rs_trip_params *p, rs_diag *d)
         if (!(T->fs > 0.0)) T->fs = 1.0;
     }
 
-    /* CVODE: Adams (non-stiff: the plunger-spring periods are far above the
-     * step), Newton with a dense 4x4 difference-quotient Jacobian */
-    if (SUNContext_Create(NULL, &T->sun) != 0) goto nomem;
-    if (!(T->y = N_VNew_Serial(4, T->sun)) || !(T->yt = N_VNew_Serial(4, T->sun)) ||
-        !(T->atol = N_VNew_Serial(4, T->sun)))
-        goto nomem;
-    N_VConst(0.0, T->y);
-    {
-        double *at = N_VGetArrayPointer(T->atol);
-        at[0] = q->rtol * q->stroke;
-        at[1] = q->rtol * q->x_max;
-        at[2] = at[3] = q->rtol * T->vs;
-    }
-    if (!(T->cv = CVodeCreate(CV_ADAMS, T->sun))) goto nomem;
-    int rootdir[NROOT];
-    for (int i = 0; i < NROOT; i++) rootdir[i] = -1;
-    if (CVodeInit(T->cv, rhs, 0.0, T->y) != CV_SUCCESS || CVodeSetUserData(T->cv, T) != CV_SUCCESS ||
-        CVodeSetErrHandlerFn(T->cv, cv_error, T) != CV_SUCCESS ||
-        CVodeSVtolerances(T->cv, q->rtol, T->atol) != CV_SUCCESS)
-        goto cvfail;
-    if (!(T->A = SUNDenseMatrix(4, 4, T->sun)) || !(T->ls = SUNLinSol_Dense(T->y, T->A, T->sun)))
-        goto nomem;
-    if (CVodeSetLinearSolver(T->cv, T->ls, T->A) != CV_SUCCESS ||
-        CVodeRootInit(T->cv, NROOT, roots) != CV_SUCCESS ||
-        CVodeSetRootDirection(T->cv, rootdir) != CV_SUCCESS ||
-        CVodeSetNoInactiveRootWarn(T->cv) != CV_SUCCESS ||
-        CVodeSetMaxStep(T->cv, max_step(q)) != CV_SUCCESS ||
-        CVodeSetMaxNumSteps(T->cv, 100000) != CV_SUCCESS)
-        goto cvfail;
     refine_by_ramp(T);
     return T;
-nomem:
-    rs_diag_error(d, NULL, 0, "trip", "out of memory creating the CVODE workspace");
-    goto fail;
-cvfail:
-    rs_diag_error(d, NULL, 0, "trip", "CVODE setup failed%s%s", T->cv_msg[0] ? ": " : "",
-                  T->cv_msg);
 fail:
     rs_trip_free(T);
     return NULL;
@@ -658,6 +632,52 @@ static void classify(const rs_trip *T, rs_trip_result *r)
         r->sequence = RS_SEQ_IMPACT_ASSISTED;
 }
 
+/* CVODE: Adams (non-stiff: the plunger-spring periods are far above the
+ * step), Newton with a dense 4x4 difference-quotient Jacobian.  Created by the
+ * first rs_trip_run, not by rs_trip_alloc: the paper's method (a study's
+ * every sample) only needs the statics. */
+static int cvode_create(rs_trip *T)
+{
+    const rs_trip_params *p = &T->p;
+    if (SUNContext_Create(NULL, &T->sun) != 0) goto nomem;
+    if (!(T->y = N_VNew_Serial(4, T->sun)) || !(T->yt = N_VNew_Serial(4, T->sun)) ||
+        !(T->atol = N_VNew_Serial(4, T->sun)))
+        goto nomem;
+    N_VConst(0.0, T->y);
+    {
+        double *at = N_VGetArrayPointer(T->atol);
+        at[0] = p->rtol * p->stroke;
+        at[1] = p->rtol * p->x_max;
+        at[2] = at[3] = p->rtol * T->vs;
+    }
+    if (!(T->cv = CVodeCreate(CV_ADAMS, T->sun))) goto nomem;
+    int rootdir[NROOT];
+    for (int i = 0; i < NROOT; i++) rootdir[i] = -1;
+    if (CVodeInit(T->cv, rhs, 0.0, T->y) != CV_SUCCESS || CVodeSetUserData(T->cv, T) != CV_SUCCESS ||
+        CVodeSetErrHandlerFn(T->cv, cv_error, T) != CV_SUCCESS ||
+        CVodeSVtolerances(T->cv, p->rtol, T->atol) != CV_SUCCESS)
+        goto cvfail;
+    if (!(T->A = SUNDenseMatrix(4, 4, T->sun)) || !(T->ls = SUNLinSol_Dense(T->y, T->A, T->sun)))
+        goto nomem;
+    if (CVodeSetLinearSolver(T->cv, T->ls, T->A) != CV_SUCCESS ||
+        CVodeRootInit(T->cv, NROOT, roots) != CV_SUCCESS ||
+        CVodeSetRootDirection(T->cv, rootdir) != CV_SUCCESS ||
+        CVodeSetNoInactiveRootWarn(T->cv) != CV_SUCCESS ||
+        CVodeSetMaxStep(T->cv, max_step(p)) != CV_SUCCESS ||
+        CVodeSetMaxNumSteps(T->cv, 100000) != CV_SUCCESS)
+        goto cvfail;
+    return RS_OK;
+nomem:
+    rs_diag_error(T->d, NULL, 0, "trip", "out of memory creating the CVODE workspace");
+    cvode_free(T);
+    return RS_ERR_NOMEM;
+cvfail:
+    rs_diag_error(T->d, NULL, 0, "trip", "CVODE setup failed%s%s", T->cv_msg[0] ? ": " : "",
+                  T->cv_msg);
+    cvode_free(T);
+    return RS_ERR_NUMERIC;
+}
+
 static void result_reset(rs_trip_result *r)
 {
     memset(r, 0, sizeof *r);
@@ -668,11 +688,12 @@ static void result_reset(rs_trip_result *r)
 int rs_trip_run(rs_trip *T, rs_trip_result *r, rs_trip_traj *traj)
 {
     const rs_trip_params *p = &T->p;
+    result_reset(r);
+    if (!T->cv && (r->status = cvode_create(T)) != RS_OK) return r->status;
     double *yv = N_VGetArrayPointer(T->y);
     double t = 0.0, t_prev = 0.0, wall0 = rs_wall_seconds();
     long long k_out = 1; /* next output row at k_out dt_out: no sum that rounding can stall */
     int st, ev = RS_TRIP_EV_START;
-    result_reset(r);
     double wc = trip_critical_speed(p);
     if (wc > 0.0 && p->omega_0 >= wc) {
         rs_diag_error(T->d, NULL, 0, "spindle.start",

@@ -10,6 +10,12 @@ rs_diag *rs_diag_alloc(void) { return calloc(1, sizeof(rs_diag)); }
 
 void rs_diag_free(rs_diag *d) { free(d); }
 
+void rs_diag_clear(rs_diag *d)
+{
+    if (!d) return;
+    d->n = d->n_dropped = d->n_errors = d->n_warnings = 0;
+}
+
 static const char *severity_name(rs_severity sev)
 {
     switch (sev) {

@@ -63,6 +63,8 @@ typedef struct rs_diag {
 /* A new, empty collector; free it with rs_diag_free.  NULL if out of memory. */
 rs_diag *rs_diag_alloc(void);
 void rs_diag_free(rs_diag *d); /* accepts NULL */
+/* Forget every message and count, keep the locator (cheap: the texts are not wiped). */
+void rs_diag_clear(rs_diag *d);
 /* Append a message.  file may be NULL (then "rotspring" is used), line <= 0
  * omits the line, setting may be NULL.  fmt is printf-style. */
 void rs_diag_add(rs_diag *d, rs_severity sev, const char *file, int line, const char *setting,
