@@ -162,6 +162,31 @@ void trip_accel(const rs_trip_params *p, const trip_forces *f, const int locked[
     }
 }
 
+void trip_onset_net(const rs_trip_params *p, trip_onset_kind kind, const trip_forces *f, double *net,
+                    double *centrifugal)
+{
+    double fr2 = p->mu_2 * fabs(f->normal[TRIP_Q2]);
+    double fr1 = p->mu_1 * fabs(f->normal[TRIP_Q1]);
+    switch (kind) {
+    case TRIP_ONSET_INNER: /* P27 left: m2 w^2 rho_2 - S_2 - f_2 */
+        *net = f->q[TRIP_Q2] - fr2;
+        *centrifugal = f->cent[TRIP_Q2];
+        break;
+    case TRIP_ONSET_PAIR: /* P27 right, P31: the pair with q2 locked */
+        *net = f->q[TRIP_Q1] - fr1;
+        *centrifugal = f->cent[TRIP_Q1];
+        break;
+    case TRIP_ONSET_OUTER: /* P30: outer alone, the inner sliding outward pushes
+                              on it through its spring and drags it by friction */
+        *net = f->q[TRIP_Q1] - f->q[TRIP_Q2] + fr2 - fr1;
+        *centrifugal = f->cent[TRIP_Q1] - f->cent[TRIP_Q2];
+        break;
+    default:
+        assert(0);
+        *net = *centrifugal = NAN;
+    }
+}
+
 int trip_onset_balance(const rs_trip_params *p, trip_onset_kind kind, double q1, double q2,
                        double omega, double g_along, double *net, double *centrifugal, int *liftoff)
 {
@@ -170,25 +195,6 @@ int trip_onset_balance(const rs_trip_params *p, trip_onset_kind kind, double q1,
     int st = trip_eval_forces(p, &fr, q1, q2, 0.0, 0.0, &f);
     if (st != RS_OK) return st;
     if (liftoff) *liftoff = f.liftoff;
-    double fr2 = p->mu_2 * fabs(f.normal[TRIP_Q2]);
-    double fr1 = p->mu_1 * fabs(f.normal[TRIP_Q1]);
-    switch (kind) {
-    case TRIP_ONSET_INNER: /* P27 left: m2 w^2 rho_2 - S_2 - f_2 */
-        *net = f.q[TRIP_Q2] - fr2;
-        *centrifugal = f.cent[TRIP_Q2];
-        break;
-    case TRIP_ONSET_PAIR: /* P27 right, P31: the pair with q2 locked */
-        *net = f.q[TRIP_Q1] - fr1;
-        *centrifugal = f.cent[TRIP_Q1];
-        break;
-    case TRIP_ONSET_OUTER: /* P30: outer alone, the inner sliding outward pushes
-                              on it through its spring and drags it by friction */
-        *net = f.q[TRIP_Q1] - f.q[TRIP_Q2] + fr2 - fr1;
-        *centrifugal = f.cent[TRIP_Q1] - f.cent[TRIP_Q2];
-        break;
-    default:
-        assert(0);
-        return RS_ERR_NUMERIC;
-    }
+    trip_onset_net(p, kind, &f, net, centrifugal);
     return RS_OK;
 }

@@ -194,15 +194,20 @@ static int check_p30(const rs_trip_params *p, double g_along, rs_trip_static *s)
     s->p30_margin = -INFINITY;
     for (int i = 0; i <= P30_SAMPLES; i++) {
         double q2 = p->x_max * i / P30_SAMPLES, g, cent, w = s->inner.omega;
-        int st = trip_onset_balance(p, TRIP_ONSET_INNER, 0.0, q2, w, g_along, &g, &cent, NULL);
+        trip_forces f;
+        trip_frame fr = {w, p->beta, g_along, 0.0};
+        int st = trip_eval_forces(p, &fr, 0.0, q2, 0.0, 0.0, &f);
         if (st != RS_OK) return st;
+        trip_onset_net(p, TRIP_ONSET_INNER, &f, &g, &cent);
         if (g < 0.0) { /* it creeps: find the speed that brings it to q2 */
             rs_trip_onset o;
             if (solve_onset(p, TRIP_ONSET_INNER, 0.0, q2, g_along, &o) != RS_OK) return o.status;
-            w = fmax(w, o.omega);
+            if (o.omega > w) { /* the outer's balance at that speed (else: the forces above) */
+                fr.omega = w = o.omega;
+                if ((st = trip_eval_forces(p, &fr, 0.0, q2, 0.0, 0.0, &f)) != RS_OK) return st;
+            }
         }
-        st = trip_onset_balance(p, TRIP_ONSET_OUTER, 0.0, q2, w, g_along, &g, &cent, NULL);
-        if (st != RS_OK) return st;
+        trip_onset_net(p, TRIP_ONSET_OUTER, &f, &g, &cent);
         if (g > s->p30_margin) {
             s->p30_margin = g;
             s->p30_q2 = q2;

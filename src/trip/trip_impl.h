@@ -101,5 +101,9 @@ typedef enum { TRIP_ONSET_INNER, TRIP_ONSET_PAIR, TRIP_ONSET_OUTER } trip_onset_
 /* g_along: gravity along the hole [m/s^2] (0, or +-g for the band). */
 int trip_onset_balance(const rs_trip_params *p, trip_onset_kind kind, double q1, double q2,
                        double omega, double g_along, double *net, double *centrifugal, int *liftoff);
+/* The same balance from forces already evaluated at (q1, q2, omega): one
+ * evaluation serves several kinds at the same state (the P30 check). */
+void trip_onset_net(const rs_trip_params *p, trip_onset_kind kind, const trip_forces *f, double *net,
+                    double *centrifugal);
 
 #endif /* RS_TRIP_IMPL_H */
