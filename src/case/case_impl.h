@@ -17,6 +17,9 @@ typedef struct rs_reader {
 
 /* Setting path "parent.name" (or "parent.[i]") into buf. */
 const char *rs_cfg_path(char *buf, size_t len, const char *parent, const char *name);
+/* text appended at buf[at] and terminated, cut at len - 1 as snprintf cuts (len > 0); the new end.
+ * For paths built on every study sample, where snprintf is a tenth of a case load. */
+size_t rs_cfg_append(char *buf, size_t len, size_t at, const char *text);
 /* Line of a setting (or of its parent when the setting is absent); 0 for a
  * setting that a command-line override (--set) put there. */
 int rs_cfg_line(const config_setting_t *s);

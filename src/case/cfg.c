@@ -9,10 +9,10 @@
 
 #include "case_impl.h"
 
-/* text appended at buf[at], cut at len - 1 as snprintf cuts; the new end */
-static size_t append_text(char *buf, size_t len, size_t at, const char *text)
+size_t rs_cfg_append(char *buf, size_t len, size_t at, const char *text)
 {
     while (*text && at + 1 < len) buf[at++] = *text++;
+    if (at < len) buf[at] = '\0';
     return at;
 }
 
@@ -22,10 +22,10 @@ const char *rs_cfg_path(char *buf, size_t len, const char *parent, const char *n
     if (len == 0) return buf;
     size_t at = 0;
     if (parent && *parent) {
-        at = append_text(buf, len, at, parent);
-        at = append_text(buf, len, at, ".");
+        at = rs_cfg_append(buf, len, at, parent);
+        at = rs_cfg_append(buf, len, at, ".");
     }
-    buf[append_text(buf, len, at, name)] = '\0';
+    buf[rs_cfg_append(buf, len, at, name)] = '\0';
     return buf;
 }
 
@@ -245,7 +245,7 @@ static const struct {
 /* The name that selects a range: the last name of path that is not an index or from/to. */
 static const char *range_name(const char *path, char *buf, size_t len)
 {
-    snprintf(buf, len, "%s", path);
+    rs_cfg_path(buf, len, NULL, path);
     for (;;) {
         char *dot = strrchr(buf, '.');
         const char *leaf = dot ? dot + 1 : buf;

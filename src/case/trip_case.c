@@ -160,7 +160,8 @@ static int apply_override(rs_reader *r, config_t *cfg, const rs_case_override *o
         }
         size_t used = strlen(walked);
         if (seg[i].name[0])
-            snprintf(walked + used, sizeof walked - used, "%s%s", used ? "." : "", seg[i].name);
+            rs_cfg_append(walked, sizeof walked, rs_cfg_append(walked, sizeof walked, used, used ? "." : ""),
+                          seg[i].name);
         else
             snprintf(walked + used, sizeof walked - used, "%s[%ld]", used ? "." : "", seg[i].index);
         if (!last) cur = s;
@@ -176,7 +177,7 @@ static int apply_override(rs_reader *r, config_t *cfg, const rs_case_override *o
     config_setting_t *parent = config_setting_parent(s);
     const char *name = config_setting_name(s);
     char saved_name[256];
-    snprintf(saved_name, sizeof saved_name, "%s", name ? name : "");
+    rs_cfg_path(saved_name, sizeof saved_name, NULL, name ? name : "");
     char *end;
     double v = strtod(ov->value, &end);
     while (isspace((unsigned char)*end)) end++;
