@@ -292,6 +292,8 @@ START_TEST(sweep_bad_keys)
         {"adjustment.turns.[0]=1:2:3", "--set: error: adjustment.turns.[0]: adjustment.turns is not a list"},
         {"a.b.c.d.e.f.g.h.i=1:2:3", "--set: error: a.b.c.d.e.f.g.h.i: more than 8 parts"},
         {"inner_plunger.m@ss=1:2:3", "--set: error: inner_plunger.m@ss: malformed KEY at \"m@ss\""},
+        {"spindle.deceleration=10:20:3", "--set: error: spindle.deceleration: sweep runs no run-down, so it would "
+                                         "not change a row (the reset is trip --rundown)"},
     };
     const char *dir = rs_test_tmpdir();
     char csv[512];

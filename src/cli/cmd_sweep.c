@@ -117,6 +117,12 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     /* flexible springs: their trip speed beside the quasi-static one (docs/trip.md 14) */
     int flex = base.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
     rs_trip_case_free(&base);
+    /* the sweep runs up only: a setting of the run-down alone would give identical rows */
+    if (!strcmp(a.key, "spindle.deceleration")) {
+        rs_diag_error(d, "--set", 0, a.key,
+                      "sweep runs no run-down, so it would not change a row (the reset is trip --rundown)");
+        return RS_ERR_INPUT;
+    }
     rs_cli_io_output(&io, "--csv", a.csv);
     rs_cli_io_figure(&io, "--plot", a.plot);
     status = rs_cli_io_check(&io, d);
