@@ -191,6 +191,34 @@ START_TEST(test_flooded)
 }
 END_TEST
 
+/* The lift-off design of the seat tests: the outer spring with 0.5 mm precompression on a pair
+ * held on its seat (outer plunger's centre across the axis, inner spring preloaded past the run). */
+static void liftoff_design(rs_test_design *g, double beta)
+{
+    rs_test_design_init(g, beta, 0);
+    g->s1.free_length = 42.5e-3;
+    g->s2.installed_length = 30e-3;
+    g->p.z2_out = 36e-3;
+    g->p.d_1 = -10e-3;
+}
+
+/* The speed in 300 .. 380 rad/s (bisection) where the closed form's outer-spring force on the
+ * bushing, c_out(omega) (theory 2), falls to target [N]. */
+static double bushing_force_speed(const rs_test_design *g, double target)
+{
+    double lo = 300.0, hi = 380.0, ci, co;
+    for (int i = 0; i < 100; i++) {
+        double mid = 0.5 * (lo + hi);
+        rs_rotating_end_forces(g->s1.rate, g->s1.mass, g->s1.free_length - (g->p.z1_out - g->p.z1_in),
+                               g->p.z1_in, g->p.z1_out, mid, &ci, &co);
+        if (co > target)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 /* Unilateral seats: the outer spring with 0.5 mm precompression on a pair
  * held on its seat (outer plunger's centre across the axis, inner spring
  * preloaded past the run) loses its bushing seat where the closed form's
@@ -200,23 +228,10 @@ END_TEST
 START_TEST(test_seat_lifts_off)
 {
     rs_test_design g;
-    rs_test_design_init(&g, 2.0, 0);
-    g.s1.free_length = 42.5e-3;
-    g.s2.installed_length = 30e-3;
-    g.p.z2_out = 36e-3;
-    g.p.d_1 = -10e-3;
+    liftoff_design(&g, 2.0);
     g.p.omega_0 = 348.0;
     g.p.omega_end = 360.0;
-    double lo = 300.0, hi = 380.0, ci, co;
-    for (int i = 0; i < 100; i++) {
-        double mid = 0.5 * (lo + hi);
-        rs_rotating_end_forces(g.s1.rate, g.s1.mass, g.s1.free_length - (g.p.z1_out - g.p.z1_in), g.p.z1_in,
-                               g.p.z1_out, mid, &ci, &co);
-        if (co > 0.0)
-            lo = mid;
-        else
-            hi = mid;
-    }
+    double lo = bushing_force_speed(&g, 0.0);
     rs_diag *d = rs_diag_alloc();
     rs_trip *t = rs_trip_alloc(&g.p, d);
     ck_assert_ptr_nonnull(t);
@@ -248,24 +263,10 @@ END_TEST
 START_TEST(test_seat_lifts_off_and_lands)
 {
     rs_test_design g;
-    rs_test_design_init(&g, 0.0, 0);
-    g.s1.free_length = 42.5e-3;
-    g.s2.installed_length = 30e-3;
-    g.p.z2_out = 36e-3;
-    g.p.d_1 = -10e-3;
+    liftoff_design(&g, 0.0);
     double grav = 9.80665, half_weight = 0.5 * g.s1.mass * grav, ci, co;
     /* the speed where the closed form leaves half of half the weight on the seat */
-    double lo = 300.0, hi = 380.0;
-    for (int i = 0; i < 100; i++) {
-        double mid = 0.5 * (lo + hi);
-        rs_rotating_end_forces(g.s1.rate, g.s1.mass, g.s1.free_length - (g.p.z1_out - g.p.z1_in), g.p.z1_in,
-                               g.p.z1_out, mid, &ci, &co);
-        if (co > 0.5 * half_weight)
-            lo = mid;
-        else
-            hi = mid;
-    }
-    double w = lo;
+    double w = bushing_force_speed(&g, 0.5 * half_weight);
     rs_rotating_end_forces(g.s1.rate, g.s1.mass, g.s1.free_length - (g.p.z1_out - g.p.z1_in), g.p.z1_in,
                            g.p.z1_out, w, &ci, &co);
     g.p.omega_0 = w;

@@ -74,6 +74,21 @@ static int parse_args(const char *cmd, int argc, char **argv, int need_o, ccx_ar
     return RS_OK;
 }
 
+/* One file per adjusting-end offset, DIR/<job>EXT: the decks export writes (output) or the
+ * ccx results compare reads (input), for the clash checks. */
+static void add_job_files(rs_cli_io *io, const rs_case *c, const char *dir, const char *ext, int output)
+{
+    for (int j = 0; j < c->n_offsets; j++) {
+        char job[128], path[4200];
+        rs_export_ccx_job(&c->spring, j, job, sizeof job);
+        snprintf(path, sizeof path, "%s/%s%s", dir, job, ext);
+        if (output)
+            rs_cli_io_output(io, "-o (a deck)", path);
+        else
+            rs_cli_io_input(io, "ccx results", path);
+    }
+}
+
 int rs_cmd_export(int argc, char **argv, rs_diag *d)
 {
     ccx_args a;
@@ -86,12 +101,7 @@ int rs_cmd_export(int argc, char **argv, rs_diag *d)
     rs_cli_io io;
     memset(&io, 0, sizeof io);
     rs_cli_io_case_inputs(&io, &c);
-    for (int j = 0; j < c.n_offsets; j++) {
-        char job[128], path[4200];
-        rs_export_ccx_job(&c.spring, j, job, sizeof job);
-        snprintf(path, sizeof path, "%s/%s.inp", a.dir, job);
-        rs_cli_io_output(&io, "-o (a deck)", path);
-    }
+    add_job_files(&io, &c, a.dir, ".inp", 1);
     if ((status = rs_cli_io_check(&io, d)) != RS_OK) {
         rs_case_free(&c);
         return status;
@@ -207,12 +217,7 @@ int rs_cmd_compare(int argc, char **argv, rs_diag *d)
     rs_cli_io io;
     memset(&io, 0, sizeof io);
     rs_cli_io_case_inputs(&io, &c);
-    for (int j = 0; j < c.n_offsets; j++) {
-        char job[128], path[4200];
-        rs_export_ccx_job(&c.spring, j, job, sizeof job);
-        snprintf(path, sizeof path, "%s/%s.dat", a.dir, job);
-        rs_cli_io_input(&io, "ccx results", path);
-    }
+    add_job_files(&io, &c, a.dir, ".dat", 0);
     rs_cli_io_output(&io, "--csv", a.csv);
     rs_cli_io_figure(&io, "--plot", a.plot);
     if ((status = rs_cli_io_check(&io, d)) != RS_OK) {
