@@ -84,4 +84,36 @@ double rs_beam_mass(const rs_section *sec, const double x1[3], const double x2[3
  * linearly, and -omega^2 G_e its spin softening (docs/helix.md 4). */
 void rs_beam_spin_softening(const rs_section *sec, double length, double g[144]);
 
+/* ---- corotational beam (src/elem/corot.c, docs/nonlinear.md) ---- */
+
+/* Corotational 3D beam (after Battini & Pacoste 2002; docs/nonlinear.md
+ * N3-N9): the linear Timoshenko element (H8) in a frame that follows the
+ * chord and the mean nodal twist.  Reference: nodes X1, X2 [m], frame t0
+ * (rows e1 e2 e3, from rs_beam_frame).  Current state: translations u1, u2
+ * [m] and the nodal rotations from the reference as E_i = R_i - I
+ * (row-major; the deviation keeps small rotations exact; R is updated
+ * R <- exp(S(dw)) R by spatial spins dw).  Writes the global internal force
+ * f (12: forces [N], moments [N m]) and, when k is not NULL, the tangent
+ * df/d(u, w) (12 x 12 row-major, not symmetric away from equilibrium).
+ * RS_OK, or RS_ERR_NUMERIC for a degenerate element or a local rotation
+ * beyond about 1.4 rad (then the mesh is too coarse for the deformation). */
+int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
+                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                  double k[144]);
+
+/* The parts of rs_corot_beam for an assembly: (N6) the local stiffness of
+ * an element of reference length l0 [m] (7 x 7: axial and rotational rows
+ * only), which depends on the reference alone; and the element on it, with
+ * sym != 0 giving only the symmetric part of the tangent (what the assembly
+ * uses, docs/nonlinear.md 3). */
+void rs_corot_local_stiffness(const rs_section *sec, double l0, double kl[49]);
+int rs_corot_element(const double kl[49], const double X1[3], const double X2[3], const double t0[9],
+                     const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                     double k[144], int sym);
+
+/* A node's rotation kept as E = R - I (row-major): the spatial spin update
+ * R <- exp(S(spin)) R (N2), and the rotation vector of R (|theta| < pi). */
+void rs_rotation_spin_update(const double spin[3], double e[9]);
+void rs_rotation_vector(const double e[9], double th[3]);
+
 #endif /* RS_ELEM_H */

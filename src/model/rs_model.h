@@ -178,23 +178,7 @@ int rs_model_helix_elements(const rs_model *m, const rs_spring *s, int *n_elem, 
  * rs_model_build_helix uses: the inward radial direction at its midpoint. */
 void rs_model_beam_reference(const rs_model *m, int a, int b, double ref[3]);
 
-/* ---- geometric nonlinearity (src/model/nonlinear.c, docs/nonlinear.md) ---- */
-struct rs_section;
-
-/* Corotational 3D beam (after Battini & Pacoste 2002; docs/nonlinear.md
- * N3-N9): the linear Timoshenko element (H8) in a frame that follows the
- * chord and the mean nodal twist.  Reference: nodes X1, X2 [m], frame t0
- * (rows e1 e2 e3, from rs_beam_frame).  Current state: translations u1, u2
- * [m] and the nodal rotations from the reference as E_i = R_i - I
- * (row-major; the deviation keeps small rotations exact; R is updated
- * R <- exp(S(dw)) R by spatial spins dw).  Writes the global internal force
- * f (12: forces [N], moments [N m]) and, when k is not NULL, the tangent
- * df/d(u, w) (12 x 12 row-major, not symmetric away from equilibrium).
- * RS_OK, or RS_ERR_NUMERIC for a degenerate element or a local rotation
- * beyond about 1.4 rad (then the mesh is too coarse for the deformation). */
-int rs_corot_beam(const struct rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
-                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
-                  double k[144]);
+/* ---- geometric nonlinearity (src/model/nonlinear.c, docs/nonlinear.md; the element: rs_corot_beam in rs_elem.h) ---- */
 
 /* Newton progress: stage 1 = load (precompression, dead load) factor
  * lambda, stage 2 = speed omega [rad/s]; residual norms on the free dofs

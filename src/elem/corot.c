@@ -1,0 +1,392 @@
+/* corot.c: corotational 3D beam element (Battini & Pacoste 2002) and the rotation updates of its nodes */
+/* SPDX-License-Identifier: MIT */
+#include <math.h>
+#include <string.h>
+
+#include "rs_elem.h"
+#include "rs_util.h"
+
+/* Equations (N1)...(N12) are those of docs/nonlinear.md. 3 x 3 matrices are
+ * row-major, a[3 * i + j]. */
+
+/* ---- small 3-vector and rotation helpers --------------------------------- */
+static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static void skew3(const double v[3], double s[9])
+{
+    s[0] = 0.0, s[1] = -v[2], s[2] = v[1];
+    s[3] = v[2], s[4] = 0.0, s[5] = -v[0];
+    s[6] = -v[1], s[7] = v[0], s[8] = 0.0;
+}
+
+static void mul3(const double a[9], const double b[9], double c[9])
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+}
+
+static void matvec3(const double a[9], const double v[3], double y[3])
+{
+    for (int i = 0; i < 3; i++) y[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
+}
+
+static void matTvec3(const double a[9], const double v[3], double y[3])
+{
+    for (int i = 0; i < 3; i++) y[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
+}
+
+/* Rotation vector of R = I + dev, |theta| < pi (N2), from the deviation so
+ * that small rotations keep their relative precision; atan2 keeps the angle
+ * exact near 0. */
+static void rot_log_dev(const double dev[9], double th[3])
+{
+    double v[3] = {0.5 * (dev[7] - dev[5]), 0.5 * (dev[2] - dev[6]), 0.5 * (dev[3] - dev[1])};
+    double s = sqrt(dot3(v, v)), c = 1.0 + 0.5 * (dev[0] + dev[4] + dev[8]);
+    double a = atan2(s, c), f;
+    if (a < 1e-4)
+        f = 1.0 + a * a / 6.0 + 7.0 * a * a * a * a / 360.0; /* a / sin a */
+    else
+        f = a / s;
+    for (int i = 0; i < 3; i++) th[i] = f * v[i];
+}
+
+/* exp(S(theta)) - I by Rodrigues' formula (N2), series below 1e-4 rad. */
+static void rot_exp_dev(const double th[3], double r[9])
+{
+    double a2 = dot3(th, th), a = sqrt(a2), sa, ca;
+    if (a < 1e-4) {
+        sa = 1.0 - a2 / 6.0 + a2 * a2 / 120.0;  /* sin a / a */
+        ca = 0.5 - a2 / 24.0 + a2 * a2 / 720.0; /* (1 - cos a) / a^2 */
+    } else {
+        sa = sin(a) / a;
+        ca = (1.0 - cos(a)) / a2;
+    }
+    double s[9], s2[9];
+    skew3(th, s);
+    mul3(s, s, s2);
+    for (int i = 0; i < 9; i++) r[i] = sa * s[i] + ca * s2[i];
+}
+
+/* Ts^-1(theta) = c1 I + c2 theta theta^T - S(theta)/2 (N5), with
+ * c1 = (a/2) cot(a/2), c2 = (1 - c1)/a^2; also nu(a) of K_h (N9). */
+static void ts_inverse(const double th[3], double t[9], double *c2_out, double *nu_out)
+{
+    double a2 = dot3(th, th), a = sqrt(a2), c1, c2, nu;
+    if (a < 0.05) {
+        c2 = 1.0 / 12.0 + a2 / 720.0 + a2 * a2 / 30240.0 + a2 * a2 * a2 / 1209600.0;
+        c1 = 1.0 - a2 * c2;
+        nu = 1.0 / 360.0 + a2 / 7560.0 + a2 * a2 / 201600.0 + a2 * a2 * a2 / 5987520.0;
+    } else {
+        c1 = 0.5 * a / tan(0.5 * a);
+        c2 = (1.0 - c1) / a2;
+        double sh = sin(0.5 * a);
+        nu = (a * (a + sin(a)) - 8.0 * sh * sh) / (4.0 * a2 * a2 * sh * sh);
+    }
+    double s[9];
+    skew3(th, s);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) t[3 * i + j] = (i == j ? c1 : 0.0) + c2 * th[i] * th[j] - 0.5 * s[3 * i + j];
+    if (c2_out) *c2_out = c2;
+    if (nu_out) *nu_out = nu;
+}
+
+/* ---- the corotational element ------------------------------------------- */
+/* (N6) the local stiffness: the linear element (H8) on (u_bar, theta_bar_1,
+ * theta_bar_2) at the reference length l0; with no local transverse
+ * displacement only its axial and rotational rows remain.  It depends on the
+ * reference only, so the assembly computes it once per element. */
+void rs_corot_local_stiffness(const rs_section *sec, double l0, double kl[49])
+{
+    double kfull[144];
+    rs_beam_stiffness_local(sec, l0, kfull);
+    static const int map[7] = {0, 3, 4, 5, 9, 10, 11};
+    for (int i = 0; i < 7; i++)
+        for (int j = 0; j < 7; j++) kl[7 * i + j] = kfull[12 * map[i] + map[j]];
+}
+
+int rs_corot_element(const double klv[49], const double X1[3], const double X2[3], const double t0[9],
+                      const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                      double k[144], int sym)
+{
+    double D[3], du[3], dx[3];
+    for (int i = 0; i < 3; i++) {
+        D[i] = X2[i] - X1[i];
+        du[i] = u2[i] - u1[i];
+        dx[i] = D[i] + du[i];
+    }
+    double l0 = sqrt(dot3(D, D)), l = sqrt(dot3(dx, dx));
+    if (!(l0 > 0.0) || !(l > 0.0) || !isfinite(l)) return RS_ERR_NUMERIC;
+    /* (N3) u_bar = l - l0 from the displacements, free of cancellation */
+    double ubar = (2.0 * dot3(D, du) + dot3(du, du)) / (l + l0);
+    /* (N4) corotated frame Rr = [r1 r2 r3]: r1 along the chord, r3 = r1 x q
+     * normalised, q the mean of the nodal images of the reference e2.  It
+     * is built in the reference frame R0 = t0^T as Rr = R0 (I + F), with the
+     * deviations F computed directly, so that small deformations keep their
+     * relative precision (docs/nonlinear.md 4). */
+    double da[3], db[3], dc[3], g2[3], g3[3], ebar[2][9];
+    matvec3(t0, du, da); /* R0^T du */
+    da[0] -= ubar;
+    for (int i = 0; i < 3; i++) da[i] /= l; /* R0^T r1 - e_x */
+    for (int node = 0; node < 2; node++) { /* R0^T E_i R0 */
+        const double *e = node == 0 ? E1 : E2;
+        double tmp[9];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) tmp[3 * i + j] = e[3 * i] * t0[3 * j] + e[3 * i + 1] * t0[3 * j + 1] + e[3 * i + 2] * t0[3 * j + 2];
+        mul3(t0, tmp, ebar[node]);
+    }
+    for (int i = 0; i < 3; i++) db[i] = 0.5 * (ebar[0][3 * i + 1] + ebar[1][3 * i + 1]); /* R0^T q - e_y */
+    /* (e_x + a) x (e_y + b) = e_z + c, expanded so that c has no cancellation */
+    dc[0] = da[1] * db[2] - da[2] * (1.0 + db[1]);
+    dc[1] = da[2] * db[0] - (1.0 + da[0]) * db[2];
+    dc[2] = (da[0] + db[1] + da[0] * db[1]) - da[1] * db[0];
+    double n3m1 = (2.0 * dc[2] + dot3(dc, dc)), n3;
+    n3 = sqrt(1.0 + n3m1);
+    if (!(n3 > 1e-8)) return RS_ERR_NUMERIC;
+    n3m1 /= (n3 + 1.0); /* |e_z + c| - 1 */
+    for (int i = 0; i < 3; i++) g3[i] = (dc[i] - (i == 2 ? n3m1 : 0.0)) / n3; /* R0^T r3 - e_z */
+    /* r2 = r3 x r1: (e_z + g3) x (e_x + a) - e_y */
+    g2[0] = g3[1] * da[2] - (1.0 + g3[2]) * da[1];
+    g2[1] = (da[0] + g3[2] + g3[2] * da[0]) - g3[0] * da[2];
+    g2[2] = g3[0] * da[1] - g3[1] * (1.0 + da[0]);
+    double fdev[9]; /* F: columns a, g2, g3 */
+    for (int i = 0; i < 3; i++) fdev[3 * i] = da[i], fdev[3 * i + 1] = g2[i], fdev[3 * i + 2] = g3[i];
+    double rr[9], r0[9]; /* Rr = R0 (I + F), R0 = t0^T */
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) r0[3 * i + j] = t0[3 * j + i];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            rr[3 * i + j] = r0[3 * i + j] + r0[3 * i] * fdev[j] + r0[3 * i + 1] * fdev[3 + j] + r0[3 * i + 2] * fdev[6 + j];
+    double r1[3] = {rr[0], rr[3], rr[6]}, r2[3] = {rr[1], rr[4], rr[7]}, r3[3] = {rr[2], rr[5], rr[8]};
+    /* nodal images of e2 (global), for the eta's of (N7) */
+    const double *e2 = t0 + 3;
+    double q1[3], q2[3], q[3];
+    matvec3(E1, e2, q1);
+    matvec3(E2, e2, q2);
+    for (int i = 0; i < 3; i++) {
+        q1[i] += e2[i];
+        q2[i] += e2[i];
+        q[i] = 0.5 * (q1[i] + q2[i]);
+    }
+    /* local rotations (N5): R_bar_i = Rr^T R_i R0 = (I + F)^T (I + Ebar_i),
+     * deviation F^T + Ebar_i + F^T Ebar_i */
+    double th[2][3];
+    for (int node = 0; node < 2; node++) {
+        double dev[9];
+        const double *eb = ebar[node];
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                dev[3 * i + j] = fdev[3 * j + i] + eb[3 * i + j] +
+                                 (fdev[i] * eb[j] + fdev[3 + i] * eb[3 + j] + fdev[6 + i] * eb[6 + j]);
+        rot_log_dev(dev, th[node]);
+        if (!(dot3(th[node], th[node]) < 2.0)) return RS_ERR_NUMERIC; /* local rotation beyond 1.4 rad */
+    }
+    /* (N6) local forces f_l = K_l p_l */
+    const double (*kl)[7] = (const double (*)[7])klv;
+    double pl[7] = {ubar, th[0][0], th[0][1], th[0][2], th[1][0], th[1][1], th[1][2]}, fl[7];
+    for (int i = 0; i < 7; i++) {
+        fl[i] = 0.0;
+        for (int j = 0; j < 7; j++) fl[i] += kl[i][j] * pl[j];
+    }
+    /* (N5) moments conjugate to the local spins: m_a = Ts^-T m */
+    double tinv[2][9], c2[2], nu[2], ma[6];
+    for (int node = 0; node < 2; node++) {
+        ts_inverse(th[node], tinv[node], &c2[node], &nu[node]);
+        matTvec3(tinv[node], fl + 1 + 3 * node, ma + 3 * node);
+    }
+    /* (N7) G^T (3 x 12, local components) and P = [0 I 0 0; 0 0 0 I] - [G^T; G^T] */
+    double ql[3] = {dot3(r1, q), dot3(r2, q), dot3(r3, q)};
+    double eta = ql[0] / ql[1];
+    double eta11 = dot3(r1, q1) / ql[1], eta12 = dot3(r2, q1) / ql[1];
+    double eta21 = dot3(r1, q2) / ql[1], eta22 = dot3(r2, q2) / ql[1];
+    double gt[3][12];
+    memset(gt, 0, sizeof gt);
+    gt[0][2] = eta / l, gt[0][3] = eta12 / 2.0, gt[0][4] = -eta11 / 2.0;
+    gt[0][8] = -eta / l, gt[0][9] = eta22 / 2.0, gt[0][10] = -eta21 / 2.0;
+    gt[1][2] = 1.0 / l, gt[1][8] = -1.0 / l;
+    gt[2][1] = -1.0 / l, gt[2][7] = 1.0 / l;
+    double p[6][12];
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 12; j++) p[i][j] = -gt[i % 3][j];
+    for (int i = 0; i < 3; i++) p[i][3 + i] += 1.0, p[3 + i][9 + i] += 1.0;
+    /* (N8) f = N r + E P^T m_a, r = [-r1 0 r1 0] */
+    double n_loc[12], rv[12] = {-r1[0], -r1[1], -r1[2], 0, 0, 0, r1[0], r1[1], r1[2], 0, 0, 0};
+    for (int j = 0; j < 12; j++) {
+        n_loc[j] = 0.0;
+        for (int i = 0; i < 6; i++) n_loc[j] += p[i][j] * ma[i];
+    }
+    double N = fl[0];
+    for (int b = 0; b < 4; b++) {
+        double g[3];
+        matvec3(rr, n_loc + 3 * b, g);
+        for (int i = 0; i < 3; i++) f[3 * b + i] = N * rv[3 * b + i] + g[i];
+    }
+    if (!k) return RS_OK;
+
+    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ----
+     * Every term is E X E^T with E = diag(Rr, Rr, Rr, Rr), so the tangent
+     * is formed in the corotated frame (kloc) and rotated once at the end:
+     * B = [r; P E^T] = B_l E^T with B_l = [-e_x 0 e_x 0; P], D3 = (I - r1
+     * r1^T)/l = Rr diag(0, 1, 1) Rr^T / l, and r = E r_l. */
+    /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)),
+     * block by block: w = K_l B_a, then ka = B_a^T w */
+    double ka[7][7], w[7][7];
+    for (int i = 0; i < 7; i++) {
+        w[i][0] = kl[i][0];
+        for (int node = 0; node < 2; node++)
+            for (int j = 0; j < 3; j++) {
+                const double *tn = tinv[node], *kr = kl[i] + 1 + 3 * node;
+                w[i][1 + 3 * node + j] = kr[0] * tn[j] + kr[1] * tn[3 + j] + kr[2] * tn[6 + j];
+            }
+    }
+    for (int j = 0; j < 7; j++) {
+        ka[0][j] = w[0][j];
+        for (int node = 0; node < 2; node++)
+            for (int i = 0; i < 3; i++) {
+                const double *tn = tinv[node];
+                int r = 1 + 3 * node;
+                ka[r + i][j] = tn[i] * w[r][j] + tn[3 + i] * w[r + 1][j] + tn[6 + i] * w[r + 2][j];
+            }
+    }
+    for (int node = 0; node < 2; node++) {
+        /* K_h = [c2 (th m^T - 2 m th^T + (th.m) I) + nu S(th)^2 m th^T - S(m)/2] Ts^-1 */
+        const double *t = th[node], *mm = fl + 1 + 3 * node;
+        double st[9], st2[9], sm[9], h[9], hm[3], kh[9];
+        skew3(t, st);
+        mul3(st, st, st2);
+        skew3(mm, sm);
+        matvec3(st2, mm, hm);
+        double tm = dot3(t, mm);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                h[3 * i + j] = c2[node] * (t[i] * mm[j] - 2.0 * mm[i] * t[j] + (i == j ? tm : 0.0)) +
+                               nu[node] * hm[i] * t[j] - 0.5 * sm[3 * i + j];
+        mul3(h, tinv[node], kh);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) ka[1 + 3 * node + i][1 + 3 * node + j] += kh[3 * i + j];
+    }
+    /* kloc = B_l^T K_a B_l, over the nonzeros of B_l only (about 26 of 84) */
+    double bl[7][12], kb[7][12], kloc[12][12];
+    memset(bl, 0, sizeof bl);
+    bl[0][0] = -1.0, bl[0][6] = 1.0;
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 12; j++) bl[1 + i][j] = p[i][j];
+    memset(kb, 0, sizeof kb);
+    memset(kloc, 0, sizeof kloc);
+    for (int q2i = 0; q2i < 7; q2i++)
+        for (int j = 0; j < 12; j++) {
+            double b = bl[q2i][j];
+            if (b == 0.0) continue;
+            for (int i = 0; i < 7; i++) kb[i][j] += ka[i][q2i] * b;
+        }
+    for (int q2i = 0; q2i < 7; q2i++)
+        for (int i = 0; i < 12; i++) {
+            double b = bl[q2i][i];
+            if (b == 0.0) continue;
+            for (int j = 0; j < 12; j++) kloc[i][j] += b * kb[q2i][j];
+        }
+    /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], locally D3 = diag(0, 1, 1)/l */
+    for (int c = 1; c < 3; c++) {
+        kloc[c][c] += N / l;
+        kloc[6 + c][6 + c] += N / l;
+        kloc[c][6 + c] -= N / l;
+        kloc[6 + c][c] -= N / l;
+    }
+    /* - E Q G^T E^T + E G a r^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)] */
+    double av[3] = {0.0, eta / l * (ma[0] + ma[3]) + (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
+    double qg[12][12], ga[12];
+    for (int b = 0; b < 4; b++) {
+        double sq[9];
+        skew3(n_loc + 3 * b, sq);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 12; j++) qg[3 * b + i][j] = sq[3 * i] * gt[0][j] + sq[3 * i + 1] * gt[1][j] + sq[3 * i + 2] * gt[2][j];
+    }
+    for (int j = 0; j < 12; j++) ga[j] = gt[0][j] * av[0] + gt[1][j] * av[1] + gt[2][j] * av[2];
+    /* - s_x E (d row_0 of G^T) E^T: the variation of the eta's of (N7), which
+     * multiply the sum of the torsional moments s_x = m_a1x + m_a2x.  With
+     * the local spins dw_r = G^T dp (frame) and dw_i (nodes),
+     * d(q_iL) = S(q_iL)(dw_r - dw_i) (docs/nonlinear.md N9) */
+    double sx = ma[0] + ma[3];
+    double q1l[3] = {eta11 * ql[1], eta12 * ql[1], dot3(r3, q1)}, q2l[3] = {eta21 * ql[1], eta22 * ql[1], dot3(r3, q2)};
+    double dq1[3][12], dq2[3][12], dq[3][12];
+    for (int node = 0; node < 2; node++) {
+        double sq[9];
+        skew3(node == 0 ? q1l : q2l, sq);
+        double (*dqi)[12] = node == 0 ? dq1 : dq2;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 12; j++) {
+                double v = sq[3 * i] * gt[0][j] + sq[3 * i + 1] * gt[1][j] + sq[3 * i + 2] * gt[2][j];
+                int c = j - (node == 0 ? 3 : 9);
+                if (c >= 0 && c < 3) v -= sq[3 * i + c];
+                dqi[i][j] = v;
+            }
+    }
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 12; j++) dq[i][j] = 0.5 * (dq1[i][j] + dq2[i][j]);
+    double kel[12][12]; /* local: - s_x sum_k v_k (d eta_k)^T */
+    memset(kel, 0, sizeof kel);
+    for (int j = 0; j < 12; j++) {
+        double deta = (dq[0][j] - eta * dq[1][j]) / ql[1];
+        double d11 = (dq1[0][j] - eta11 * dq[1][j]) / ql[1], d12 = (dq1[1][j] - eta12 * dq[1][j]) / ql[1];
+        double d21 = (dq2[0][j] - eta21 * dq[1][j]) / ql[1], d22 = (dq2[1][j] - eta22 * dq[1][j]) / ql[1];
+        kel[2][j] = -sx * deta / l;
+        kel[8][j] = sx * deta / l;
+        kel[3][j] = -sx * d12 / 2.0;
+        kel[4][j] = sx * d11 / 2.0;
+        kel[9][j] = -sx * d22 / 2.0;
+        kel[10][j] = sx * d21 / 2.0;
+    }
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 12; j++) qg[i][j] -= kel[i][j]; /* qg enters with a minus sign below */
+    /* - Q G^T (+ the eta terms, in qg) + G a r_l^T, r_l = [-e_x 0 e_x 0] */
+    for (int i = 0; i < 12; i++) {
+        for (int j = 0; j < 12; j++) kloc[i][j] -= qg[i][j];
+        kloc[i][0] -= ga[i];
+        kloc[i][6] += ga[i];
+    }
+    /* k = E kloc E^T, block by block: Rr blk Rr^T; the symmetric part is
+     * E sym(kloc) E^T, its lower blocks the transposes of the upper ones */
+    if (sym)
+        for (int i = 0; i < 12; i++)
+            for (int j = i + 1; j < 12; j++) kloc[i][j] = kloc[j][i] = 0.5 * (kloc[i][j] + kloc[j][i]);
+    double rrt[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) rrt[3 * i + j] = rr[3 * j + i];
+    for (int ab = 0; ab < 4; ab++)
+        for (int bb = sym ? ab : 0; bb < 4; bb++) {
+            double blk[9], tmp[9], out[9];
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++) blk[3 * i + j] = kloc[3 * ab + i][3 * bb + j];
+            mul3(rr, blk, tmp);
+            mul3(tmp, rrt, out);
+            for (int i = 0; i < 3; i++)
+                for (int j = 0; j < 3; j++) {
+                    k[12 * (3 * ab + i) + 3 * bb + j] = out[3 * i + j];
+                    if (sym) k[12 * (3 * bb + j) + 3 * ab + i] = out[3 * i + j];
+                }
+        }
+    return RS_OK;
+}
+
+int rs_corot_beam(const rs_section *sec, const double X1[3], const double X2[3], const double t0[9],
+                  const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                  double k[144])
+{
+    double D[3] = {X2[0] - X1[0], X2[1] - X1[1], X2[2] - X1[2]}, kl[49];
+    double l0 = sqrt(dot3(D, D));
+    if (!(l0 > 0.0)) return RS_ERR_NUMERIC;
+    rs_corot_local_stiffness(sec, l0, kl);
+    return rs_corot_element(kl, X1, X2, t0, u1, u2, E1, E2, f, k, 0);
+}
+
+
+void rs_rotation_spin_update(const double spin[3], double e[9])
+{
+    /* R <- exp(S(spin)) R (N2), kept as E = R - I: E <- X + X E + E with X = exp(S(spin)) - I */
+    double x[9], xe[9];
+    rot_exp_dev(spin, x);
+    mul3(x, e, xe);
+    for (int c = 0; c < 9; c++) e[c] += x[c] + xe[c];
+}
+
+void rs_rotation_vector(const double e[9], double th[3]) { rot_log_dev(e, th); }
+
