@@ -10,44 +10,55 @@
  * row-major, a[3 * i + j]. */
 
 /* ---- small 3-vector and rotation helpers --------------------------------- */
-static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static inline double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-static void skew3(const double v[3], double s[9])
+static inline void skew3(const double v[3], double s[9])
 {
     s[0] = 0.0, s[1] = -v[2], s[2] = v[1];
     s[3] = v[2], s[4] = 0.0, s[5] = -v[0];
     s[6] = -v[1], s[7] = v[0], s[8] = 0.0;
 }
 
-static void mul3(const double a[9], const double b[9], double c[9])
+static inline void mul3(const double *restrict a, const double *restrict b, double *restrict c)
 {
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
 }
 
-static void matvec3(const double a[9], const double v[3], double y[3])
+static inline void matvec3(const double *restrict a, const double *restrict v, double *restrict y)
 {
     for (int i = 0; i < 3; i++) y[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
 }
 
-static void matTvec3(const double a[9], const double v[3], double y[3])
+static inline void matTvec3(const double *restrict a, const double *restrict v, double *restrict y)
 {
     for (int i = 0; i < 3; i++) y[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
 }
 
-/* Rotation vector of R = I + dev, |theta| < pi (N2), from the deviation so
- * that small rotations keep their relative precision; atan2 keeps the angle
- * exact near 0. */
+/* Rotation vector theta (|theta| < pi, N2) of the rotation R = I + dev given
+ * by the axial vector v of its skew part, v = sin(a) n, and c = cos a =
+ * 1 + trace(dev)/2: theta = (a / sin a) v.  Taken from the deviation, small
+ * rotations keep their relative precision.  Below sin a = 0.05 (and a <
+ * pi/2) a / sin a = asin(s)/s is summed as its series in s^2 (truncation
+ * below 5e-18), which also spares the atan2; above, atan2 keeps the angle
+ * exact. */
+static inline void rot_log_axial(const double v[3], double c, double th[3])
+{
+    double s2 = dot3(v, v), f;
+    if (s2 < 2.5e-3 && c > 0.0)
+        f = 1.0 + s2 * (1.0 / 6.0 + s2 * (3.0 / 40.0 + s2 * (5.0 / 112.0 + s2 * (35.0 / 1152.0 + s2 * (63.0 / 2816.0)))));
+    else {
+        double s = sqrt(s2);
+        f = atan2(s, c) / s;
+    }
+    for (int i = 0; i < 3; i++) th[i] = f * v[i];
+}
+
+/* the same from the deviation dev = R - I itself */
 static void rot_log_dev(const double dev[9], double th[3])
 {
     double v[3] = {0.5 * (dev[7] - dev[5]), 0.5 * (dev[2] - dev[6]), 0.5 * (dev[3] - dev[1])};
-    double s = sqrt(dot3(v, v)), c = 1.0 + 0.5 * (dev[0] + dev[4] + dev[8]);
-    double a = atan2(s, c), f;
-    if (a < 1e-4)
-        f = 1.0 + a * a / 6.0 + 7.0 * a * a * a * a / 360.0; /* a / sin a */
-    else
-        f = a / s;
-    for (int i = 0; i < 3; i++) th[i] = f * v[i];
+    rot_log_axial(v, 1.0 + 0.5 * (dev[0] + dev[4] + dev[8]), th);
 }
 
 /* exp(S(theta)) - I by Rodrigues' formula (N2), series below 1e-4 rad. */
@@ -67,27 +78,44 @@ static void rot_exp_dev(const double th[3], double r[9])
     for (int i = 0; i < 9; i++) r[i] = sa * s[i] + ca * s2[i];
 }
 
-/* Ts^-1(theta) = c1 I + c2 theta theta^T - S(theta)/2 (N5), with
- * c1 = (a/2) cot(a/2), c2 = (1 - c1)/a^2; also nu(a) of K_h (N9). */
-static void ts_inverse(const double th[3], double t[9], double *c2_out, double *nu_out)
+/* The coefficients of Ts^-1(theta) = c1 I + c2 theta theta^T - S(theta)/2
+ * (N5), c1 = (a/2) cot(a/2), c2 = (1 - c1)/a^2, series below a = 0.05;
+ * with nu not NULL also nu(a) of K_h (N9), which only the tangent needs. */
+static inline void ts_coefficients(double a2, double *c1, double *c2, double *nu)
 {
-    double a2 = dot3(th, th), a = sqrt(a2), c1, c2, nu;
-    if (a < 0.05) {
-        c2 = 1.0 / 12.0 + a2 / 720.0 + a2 * a2 / 30240.0 + a2 * a2 * a2 / 1209600.0;
-        c1 = 1.0 - a2 * c2;
-        nu = 1.0 / 360.0 + a2 / 7560.0 + a2 * a2 / 201600.0 + a2 * a2 * a2 / 5987520.0;
+    if (a2 < 0.05 * 0.05) {
+        *c2 = 1.0 / 12.0 + a2 / 720.0 + a2 * a2 / 30240.0 + a2 * a2 * a2 / 1209600.0;
+        *c1 = 1.0 - a2 * *c2;
+        if (nu) *nu = 1.0 / 360.0 + a2 / 7560.0 + a2 * a2 / 201600.0 + a2 * a2 * a2 / 5987520.0;
     } else {
-        c1 = 0.5 * a / tan(0.5 * a);
-        c2 = (1.0 - c1) / a2;
-        double sh = sin(0.5 * a);
-        nu = (a * (a + sin(a)) - 8.0 * sh * sh) / (4.0 * a2 * a2 * sh * sh);
+        double a = sqrt(a2);
+        *c1 = 0.5 * a / tan(0.5 * a);
+        *c2 = (1.0 - *c1) / a2;
+        if (nu) {
+            double sh = sin(0.5 * a);
+            *nu = (a * (a + sin(a)) - 8.0 * sh * sh) / (4.0 * a2 * a2 * sh * sh);
+        }
     }
+}
+
+/* The matrix Ts^-1(theta) of those coefficients. */
+static void ts_inverse(const double th[3], double c1, double c2, double t[9])
+{
     double s[9];
     skew3(th, s);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) t[3 * i + j] = (i == j ? c1 : 0.0) + c2 * th[i] * th[j] - 0.5 * s[3 * i + j];
-    if (c2_out) *c2_out = c2;
-    if (nu_out) *nu_out = nu;
+}
+
+/* m_a = Ts^-T(theta) m = c1 m + c2 theta (theta.m) + theta x m / 2 (N5),
+ * without forming the matrix. */
+static inline void ts_inverse_transpose_apply(const double th[3], double c1, double c2, const double m[3],
+                                              double ma[3])
+{
+    double tm = c2 * dot3(th, m);
+    ma[0] = c1 * m[0] + tm * th[0] + 0.5 * (th[1] * m[2] - th[2] * m[1]);
+    ma[1] = c1 * m[1] + tm * th[1] + 0.5 * (th[2] * m[0] - th[0] * m[2]);
+    ma[2] = c1 * m[2] + tm * th[2] + 0.5 * (th[0] * m[1] - th[1] * m[0]);
 }
 
 /* ---- the corotational element ------------------------------------------- */
@@ -105,8 +133,8 @@ void rs_corot_local_stiffness(const rs_section *sec, double l0, double kl[49])
 }
 
 int rs_corot_element(const double klv[49], const double X1[3], const double X2[3], const double t0[9],
-                      const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
-                      double k[144], int sym)
+                     const double u1[3], const double u2[3], const double E1[9], const double E2[9], double f[12],
+                     double k[144], int sym)
 {
     double D[3], du[3], dx[3];
     for (int i = 0; i < 3; i++) {
@@ -118,23 +146,27 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     if (!(l0 > 0.0) || !(l > 0.0) || !isfinite(l)) return RS_ERR_NUMERIC;
     /* (N3) u_bar = l - l0 from the displacements, free of cancellation */
     double ubar = (2.0 * dot3(D, du) + dot3(du, du)) / (l + l0);
+    /* nodal images of e2, q_i = e2 + E_i e2 (global), their mean q (N4, N7) */
+    const double *e2 = t0 + 3;
+    double q1[3], q2[3], q[3], dq_mean[3];
+    matvec3(E1, e2, q1);
+    matvec3(E2, e2, q2);
+    for (int i = 0; i < 3; i++) {
+        dq_mean[i] = 0.5 * (q1[i] + q2[i]); /* q - e2 */
+        q1[i] += e2[i];
+        q2[i] += e2[i];
+        q[i] = e2[i] + dq_mean[i];
+    }
     /* (N4) corotated frame Rr = [r1 r2 r3]: r1 along the chord, r3 = r1 x q
      * normalised, q the mean of the nodal images of the reference e2.  It
      * is built in the reference frame R0 = t0^T as Rr = R0 (I + F), with the
      * deviations F computed directly, so that small deformations keep their
      * relative precision (docs/nonlinear.md 4). */
-    double da[3], db[3], dc[3], g2[3], g3[3], ebar[2][9];
+    double da[3], db[3], dc[3], g2[3], g3[3];
     matvec3(t0, du, da); /* R0^T du */
     da[0] -= ubar;
     for (int i = 0; i < 3; i++) da[i] /= l; /* R0^T r1 - e_x */
-    for (int node = 0; node < 2; node++) { /* R0^T E_i R0 */
-        const double *e = node == 0 ? E1 : E2;
-        double tmp[9];
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++) tmp[3 * i + j] = e[3 * i] * t0[3 * j] + e[3 * i + 1] * t0[3 * j + 1] + e[3 * i + 2] * t0[3 * j + 2];
-        mul3(t0, tmp, ebar[node]);
-    }
-    for (int i = 0; i < 3; i++) db[i] = 0.5 * (ebar[0][3 * i + 1] + ebar[1][3 * i + 1]); /* R0^T q - e_y */
+    matvec3(t0, dq_mean, db);                /* R0^T q - e_y = R0^T (q - e2) */
     /* (e_x + a) x (e_y + b) = e_z + c, expanded so that c has no cancellation */
     dc[0] = da[1] * db[2] - da[2] * (1.0 + db[1]);
     dc[1] = da[2] * db[0] - (1.0 + da[0]) * db[2];
@@ -150,29 +182,22 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     g2[2] = g3[0] * da[1] - g3[1] * (1.0 + da[0]);
     double fdev[9]; /* F: columns a, g2, g3 */
     for (int i = 0; i < 3; i++) fdev[3 * i] = da[i], fdev[3 * i + 1] = g2[i], fdev[3 * i + 2] = g3[i];
-    double rr[9], r0[9]; /* Rr = R0 (I + F), R0 = t0^T */
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) r0[3 * i + j] = t0[3 * j + i];
+    double rr[9]; /* Rr = R0 (I + F), R0 = t0^T */
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            rr[3 * i + j] = r0[3 * i + j] + r0[3 * i] * fdev[j] + r0[3 * i + 1] * fdev[3 + j] + r0[3 * i + 2] * fdev[6 + j];
-    double r1[3] = {rr[0], rr[3], rr[6]}, r2[3] = {rr[1], rr[4], rr[7]}, r3[3] = {rr[2], rr[5], rr[8]};
-    /* nodal images of e2 (global), for the eta's of (N7) */
-    const double *e2 = t0 + 3;
-    double q1[3], q2[3], q[3];
-    matvec3(E1, e2, q1);
-    matvec3(E2, e2, q2);
-    for (int i = 0; i < 3; i++) {
-        q1[i] += e2[i];
-        q2[i] += e2[i];
-        q[i] = 0.5 * (q1[i] + q2[i]);
-    }
+            rr[3 * i + j] = t0[3 * j + i] + t0[i] * fdev[j] + t0[3 + i] * fdev[3 + j] + t0[6 + i] * fdev[6 + j];
+    double r1[3] = {rr[0], rr[3], rr[6]}, r2[3] = {rr[1], rr[4], rr[7]};
     /* local rotations (N5): R_bar_i = Rr^T R_i R0 = (I + F)^T (I + Ebar_i),
-     * deviation F^T + Ebar_i + F^T Ebar_i */
+     * Ebar_i = R0^T E_i R0, deviation F^T + Ebar_i + F^T Ebar_i.  (Forming
+     * it in global axes instead, from R0 F R0^T and E_i, is cheaper but
+     * doubles the round-off of the moments at the equilibria of a sweep.) */
     double th[2][3];
     for (int node = 0; node < 2; node++) {
-        double dev[9];
-        const double *eb = ebar[node];
+        const double *e = node == 0 ? E1 : E2;
+        double et[9], eb[9], dev[9];
+        for (int i = 0; i < 3; i++) /* E_i R0 */
+            for (int j = 0; j < 3; j++) et[3 * i + j] = e[3 * i] * t0[3 * j] + e[3 * i + 1] * t0[3 * j + 1] + e[3 * i + 2] * t0[3 * j + 2];
+        mul3(t0, et, eb);
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++)
                 dev[3 * i + j] = fdev[3 * j + i] + eb[3 * i + j] +
@@ -183,21 +208,52 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     /* (N6) local forces f_l = K_l p_l */
     const double (*kl)[7] = (const double (*)[7])klv;
     double pl[7] = {ubar, th[0][0], th[0][1], th[0][2], th[1][0], th[1][1], th[1][2]}, fl[7];
-    for (int i = 0; i < 7; i++) {
-        fl[i] = 0.0;
-        for (int j = 0; j < 7; j++) fl[i] += kl[i][j] * pl[j];
-    }
+    for (int i = 0; i < 7; i++)
+        fl[i] = kl[i][0] * pl[0] + kl[i][1] * pl[1] + kl[i][2] * pl[2] + kl[i][3] * pl[3] + kl[i][4] * pl[4] +
+                kl[i][5] * pl[5] + kl[i][6] * pl[6];
     /* (N5) moments conjugate to the local spins: m_a = Ts^-T m */
-    double tinv[2][9], c2[2], nu[2], ma[6];
+    double c1[2], c2[2], nu[2], ma[6];
     for (int node = 0; node < 2; node++) {
-        ts_inverse(th[node], tinv[node], &c2[node], &nu[node]);
-        matTvec3(tinv[node], fl + 1 + 3 * node, ma + 3 * node);
+        ts_coefficients(dot3(th[node], th[node]), &c1[node], &c2[node], k ? &nu[node] : NULL);
+        ts_inverse_transpose_apply(th[node], c1[node], c2[node], fl + 1 + 3 * node, ma + 3 * node);
     }
-    /* (N7) G^T (3 x 12, local components) and P = [0 I 0 0; 0 0 0 I] - [G^T; G^T] */
-    double ql[3] = {dot3(r1, q), dot3(r2, q), dot3(r3, q)};
+    /* (N7) the eta's of G^T: local components of q, q1, q2 over q_2 */
+    double ql[2] = {dot3(r1, q), dot3(r2, q)};
     double eta = ql[0] / ql[1];
     double eta11 = dot3(r1, q1) / ql[1], eta12 = dot3(r2, q1) / ql[1];
     double eta21 = dot3(r1, q2) / ql[1], eta22 = dot3(r2, q2) / ql[1];
+    /* (N8) f = N r + E P^T m_a, r = [-r1 0 r1 0], with P = [0 I 0 0; 0 0 0 I]
+     * - [G^T; G^T] written out: n = P^T m_a has n_1 = (0, s_z/l, -(eta s_x +
+     * s_y)/l) = -n_3, n_2 = m_a1 + (-eta12, eta11, 0) s_x/2 and n_4 = m_a2 +
+     * (-eta22, eta21, 0) s_x/2, s = m_a1 + m_a2 */
+    double sv[3] = {ma[0] + ma[3], ma[1] + ma[4], ma[2] + ma[5]};
+    double n_loc[12] = {0.0,
+                        sv[2] / l,
+                        -(eta * sv[0] + sv[1]) / l,
+                        ma[0] - 0.5 * eta12 * sv[0],
+                        ma[1] + 0.5 * eta11 * sv[0],
+                        ma[2],
+                        0.0,
+                        -sv[2] / l,
+                        (eta * sv[0] + sv[1]) / l,
+                        ma[3] - 0.5 * eta22 * sv[0],
+                        ma[4] + 0.5 * eta21 * sv[0],
+                        ma[5]};
+    double N = fl[0];
+    for (int i = 0; i < 3; i++) {
+        f[i] = -N * r1[i] + rr[3 * i + 1] * n_loc[1] + rr[3 * i + 2] * n_loc[2];
+        f[6 + i] = -f[i];
+        f[3 + i] = rr[3 * i] * n_loc[3] + rr[3 * i + 1] * n_loc[4] + rr[3 * i + 2] * n_loc[5];
+        f[9 + i] = rr[3 * i] * n_loc[9] + rr[3 * i + 1] * n_loc[10] + rr[3 * i + 2] * n_loc[11];
+    }
+    if (!k) return RS_OK;
+
+    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ----
+     * Every term is E X E^T with E = diag(Rr, Rr, Rr, Rr), so the tangent
+     * is formed in the corotated frame (kloc) and rotated once at the end:
+     * B = [r; P E^T] = B_l E^T with B_l = [-e_x 0 e_x 0; P], D3 = (I - r1
+     * r1^T)/l = Rr diag(0, 1, 1) Rr^T / l, and r = E r_l. */
+    /* (N7) G^T (3 x 12, local components) and P = [0 I 0 0; 0 0 0 I] - [G^T; G^T] */
     double gt[3][12];
     memset(gt, 0, sizeof gt);
     gt[0][2] = eta / l, gt[0][3] = eta12 / 2.0, gt[0][4] = -eta11 / 2.0;
@@ -208,25 +264,8 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     for (int i = 0; i < 6; i++)
         for (int j = 0; j < 12; j++) p[i][j] = -gt[i % 3][j];
     for (int i = 0; i < 3; i++) p[i][3 + i] += 1.0, p[3 + i][9 + i] += 1.0;
-    /* (N8) f = N r + E P^T m_a, r = [-r1 0 r1 0] */
-    double n_loc[12], rv[12] = {-r1[0], -r1[1], -r1[2], 0, 0, 0, r1[0], r1[1], r1[2], 0, 0, 0};
-    for (int j = 0; j < 12; j++) {
-        n_loc[j] = 0.0;
-        for (int i = 0; i < 6; i++) n_loc[j] += p[i][j] * ma[i];
-    }
-    double N = fl[0];
-    for (int b = 0; b < 4; b++) {
-        double g[3];
-        matvec3(rr, n_loc + 3 * b, g);
-        for (int i = 0; i < 3; i++) f[3 * b + i] = N * rv[3 * b + i] + g[i];
-    }
-    if (!k) return RS_OK;
-
-    /* ---- (N9) tangent, consistent with the spin update R <- exp(S(dw)) R ----
-     * Every term is E X E^T with E = diag(Rr, Rr, Rr, Rr), so the tangent
-     * is formed in the corotated frame (kloc) and rotated once at the end:
-     * B = [r; P E^T] = B_l E^T with B_l = [-e_x 0 e_x 0; P], D3 = (I - r1
-     * r1^T)/l = Rr diag(0, 1, 1) Rr^T / l, and r = E r_l. */
+    double tinv[2][9];
+    for (int node = 0; node < 2; node++) ts_inverse(th[node], c1[node], c2[node], tinv[node]);
     /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)),
      * block by block: w = K_l B_a, then ka = B_a^T w */
     double ka[7][7], w[7][7];
@@ -306,6 +345,7 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
      * the local spins dw_r = G^T dp (frame) and dw_i (nodes),
      * d(q_iL) = S(q_iL)(dw_r - dw_i) (docs/nonlinear.md N9) */
     double sx = ma[0] + ma[3];
+    double r3[3] = {rr[2], rr[5], rr[8]};
     double q1l[3] = {eta11 * ql[1], eta12 * ql[1], dot3(r3, q1)}, q2l[3] = {eta21 * ql[1], eta22 * ql[1], dot3(r3, q2)};
     double dq1[3][12], dq2[3][12], dq[3][12];
     for (int node = 0; node < 2; node++) {
