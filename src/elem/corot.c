@@ -21,8 +21,12 @@ static inline void skew3(const double v[3], double s[9])
 
 static inline void mul3(const double *restrict a, const double *restrict b, double *restrict c)
 {
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) c[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+    for (int i = 0; i < 3; i++) {
+        const double a0 = a[3 * i], a1 = a[3 * i + 1], a2 = a[3 * i + 2];
+        c[3 * i] = a0 * b[0] + a1 * b[3] + a2 * b[6];
+        c[3 * i + 1] = a0 * b[1] + a1 * b[4] + a2 * b[7];
+        c[3 * i + 2] = a0 * b[2] + a1 * b[5] + a2 * b[8];
+    }
 }
 
 static inline void matvec3(const double *restrict a, const double *restrict v, double *restrict y)
@@ -253,17 +257,6 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
      * is formed in the corotated frame (kloc) and rotated once at the end:
      * B = [r; P E^T] = B_l E^T with B_l = [-e_x 0 e_x 0; P], D3 = (I - r1
      * r1^T)/l = Rr diag(0, 1, 1) Rr^T / l, and r = E r_l. */
-    /* (N7) G^T (3 x 12, local components) and P = [0 I 0 0; 0 0 0 I] - [G^T; G^T] */
-    double gt[3][12];
-    memset(gt, 0, sizeof gt);
-    gt[0][2] = eta / l, gt[0][3] = eta12 / 2.0, gt[0][4] = -eta11 / 2.0;
-    gt[0][8] = -eta / l, gt[0][9] = eta22 / 2.0, gt[0][10] = -eta21 / 2.0;
-    gt[1][2] = 1.0 / l, gt[1][8] = -1.0 / l;
-    gt[2][1] = -1.0 / l, gt[2][7] = 1.0 / l;
-    double p[6][12];
-    for (int i = 0; i < 6; i++)
-        for (int j = 0; j < 12; j++) p[i][j] = -gt[i % 3][j];
-    for (int i = 0; i < 3; i++) p[i][3 + i] += 1.0, p[3 + i][9 + i] += 1.0;
     double tinv[2][9];
     for (int node = 0; node < 2; node++) ts_inverse(th[node], c1[node], c2[node], tinv[node]);
     /* K_a = B_a^T K_l B_a + K_h, B_a = diag(1, Ts^-1(th1), Ts^-1(th2)),
@@ -303,43 +296,50 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
         for (int i = 0; i < 3; i++)
             for (int j = 0; j < 3; j++) ka[1 + 3 * node + i][1 + 3 * node + j] += kh[3 * i + j];
     }
-    /* kloc = B_l^T K_a B_l, over the nonzeros of B_l only (about 26 of 84) */
-    double bl[7][12], kb[7][12], kloc[12][12];
-    memset(bl, 0, sizeof bl);
-    bl[0][0] = -1.0, bl[0][6] = 1.0;
-    for (int i = 0; i < 6; i++)
-        for (int j = 0; j < 12; j++) bl[1 + i][j] = p[i][j];
-    memset(kb, 0, sizeof kb);
-    memset(kloc, 0, sizeof kloc);
-    for (int q2i = 0; q2i < 7; q2i++)
-        for (int j = 0; j < 12; j++) {
-            double b = bl[q2i][j];
-            if (b == 0.0) continue;
-            for (int i = 0; i < 7; i++) kb[i][j] += ka[i][q2i] * b;
-        }
-    for (int q2i = 0; q2i < 7; q2i++)
-        for (int i = 0; i < 12; i++) {
-            double b = bl[q2i][i];
-            if (b == 0.0) continue;
-            for (int j = 0; j < 12; j++) kloc[i][j] += b * kb[q2i][j];
-        }
+    /* Translating the element rigidly changes nothing, and its nodal forces
+     * balance (f_3 = -f_1 in N8): in every term below the rows and the
+     * columns of node 2's translations are minus those of node 1's (columns
+     * 6..8 of G^T and B_l are minus columns 0..2, and so on).  The local
+     * tangent is therefore formed on the 9 dofs (u_1, w_1, w_2) as km, the
+     * local dofs red[c], and the rest filled in at the end. */
+    static const int red[9] = {0, 1, 2, 3, 4, 5, 9, 10, 11};
+    /* (N7) G^T (3 x 9 of those columns, local components) */
+    const double gr[3][9] = {{0.0, 0.0, eta / l, eta12 / 2.0, -eta11 / 2.0, 0.0, eta22 / 2.0, -eta21 / 2.0, 0.0},
+                             {0.0, 0.0, 1.0 / l, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+                             {0.0, -1.0 / l, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
+    /* km = B_l^T K_a B_l with B_l = S - [0; G^T; G^T], S = [-e_x 0 e_x 0;
+     * 0 I 0 0; 0 0 0 I] (P = [0 I 0 0; 0 0 0 I] - [G^T; G^T], N7): first
+     * W = K_a B_l = K_a S - K_s G^T with K_s = (K_a's columns w_1 + w_2),
+     * then km = S^T W - G (W's rows w_1 + w_2); G^T's last two rows are
+     * e_z/l and -e_y/l */
+    double wb[7][9], km[9][9];
+    for (int i = 0; i < 7; i++) {
+        double ks[3] = {ka[i][1] + ka[i][4], ka[i][2] + ka[i][5], ka[i][3] + ka[i][6]};
+        const double ksel[9] = {-ka[i][0], 0.0, 0.0, ka[i][1], ka[i][2], ka[i][3], ka[i][4], ka[i][5], ka[i][6]};
+        for (int j = 0; j < 9; j++) wb[i][j] = ksel[j] - ks[0] * gr[0][j];
+        wb[i][2] -= ks[1] / l;
+        wb[i][1] += ks[2] / l;
+    }
+    for (int j = 0; j < 9; j++) {
+        double ws[3] = {wb[1][j] + wb[4][j], wb[2][j] + wb[5][j], wb[3][j] + wb[6][j]};
+        const double wsel[9] = {-wb[0][j], 0.0, 0.0, wb[1][j], wb[2][j], wb[3][j], wb[4][j], wb[5][j], wb[6][j]};
+        for (int i = 0; i < 9; i++) km[i][j] = wsel[i] - gr[0][i] * ws[0];
+        km[2][j] -= ws[1] / l;
+        km[1][j] += ws[2] / l;
+    }
     /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], locally D3 = diag(0, 1, 1)/l */
-    for (int c = 1; c < 3; c++) {
-        kloc[c][c] += N / l;
-        kloc[6 + c][6 + c] += N / l;
-        kloc[c][6 + c] -= N / l;
-        kloc[6 + c][c] -= N / l;
-    }
-    /* - E Q G^T E^T + E G a r^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)] */
+    km[1][1] += N / l;
+    km[2][2] += N / l;
+    /* - Q G^T + G a r_l^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)], n_3 = -n_1 */
     double av[3] = {0.0, eta / l * (ma[0] + ma[3]) + (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
-    double qg[12][12], ga[12];
-    for (int b = 0; b < 4; b++) {
+    for (int b = 0; b < 3; b++) {
         double sq[9];
-        skew3(n_loc + 3 * b, sq);
+        skew3(n_loc + (b == 2 ? 9 : 3 * b), sq);
         for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 12; j++) qg[3 * b + i][j] = sq[3 * i] * gt[0][j] + sq[3 * i + 1] * gt[1][j] + sq[3 * i + 2] * gt[2][j];
+            for (int j = 0; j < 9; j++)
+                km[3 * b + i][j] -= sq[3 * i] * gr[0][j] + sq[3 * i + 1] * gr[1][j] + sq[3 * i + 2] * gr[2][j];
     }
-    for (int j = 0; j < 12; j++) ga[j] = gt[0][j] * av[0] + gt[1][j] * av[1] + gt[2][j] * av[2];
+    for (int i = 0; i < 9; i++) km[i][0] -= gr[0][i] * av[0] + gr[1][i] * av[1] + gr[2][i] * av[2];
     /* - s_x E (d row_0 of G^T) E^T: the variation of the eta's of (N7), which
      * multiply the sum of the torsional moments s_x = m_a1x + m_a2x.  With
      * the local spins dw_r = G^T dp (frame) and dw_i (nodes),
@@ -347,63 +347,56 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     double sx = ma[0] + ma[3];
     double r3[3] = {rr[2], rr[5], rr[8]};
     double q1l[3] = {eta11 * ql[1], eta12 * ql[1], dot3(r3, q1)}, q2l[3] = {eta21 * ql[1], eta22 * ql[1], dot3(r3, q2)};
-    double dq1[3][12], dq2[3][12], dq[3][12];
+    double dq1[3][9], dq2[3][9];
     for (int node = 0; node < 2; node++) {
         double sq[9];
         skew3(node == 0 ? q1l : q2l, sq);
-        double (*dqi)[12] = node == 0 ? dq1 : dq2;
+        double (*dqi)[9] = node == 0 ? dq1 : dq2;
         for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 12; j++) {
-                double v = sq[3 * i] * gt[0][j] + sq[3 * i + 1] * gt[1][j] + sq[3 * i + 2] * gt[2][j];
-                int c = j - (node == 0 ? 3 : 9);
+            for (int j = 0; j < 9; j++) {
+                double v = sq[3 * i] * gr[0][j] + sq[3 * i + 1] * gr[1][j] + sq[3 * i + 2] * gr[2][j];
+                int c = j - 3 * (1 + node); /* the node's own spin: reduced columns 3..5, 6..8 */
                 if (c >= 0 && c < 3) v -= sq[3 * i + c];
                 dqi[i][j] = v;
             }
     }
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 12; j++) dq[i][j] = 0.5 * (dq1[i][j] + dq2[i][j]);
-    double kel[12][12]; /* local: - s_x sum_k v_k (d eta_k)^T */
-    memset(kel, 0, sizeof kel);
-    for (int j = 0; j < 12; j++) {
-        double deta = (dq[0][j] - eta * dq[1][j]) / ql[1];
-        double d11 = (dq1[0][j] - eta11 * dq[1][j]) / ql[1], d12 = (dq1[1][j] - eta12 * dq[1][j]) / ql[1];
-        double d21 = (dq2[0][j] - eta21 * dq[1][j]) / ql[1], d22 = (dq2[1][j] - eta22 * dq[1][j]) / ql[1];
-        kel[2][j] = -sx * deta / l;
-        kel[8][j] = sx * deta / l;
-        kel[3][j] = -sx * d12 / 2.0;
-        kel[4][j] = sx * d11 / 2.0;
-        kel[9][j] = -sx * d22 / 2.0;
-        kel[10][j] = sx * d21 / 2.0;
-    }
-    for (int i = 0; i < 12; i++)
-        for (int j = 0; j < 12; j++) qg[i][j] -= kel[i][j]; /* qg enters with a minus sign below */
-    /* - Q G^T (+ the eta terms, in qg) + G a r_l^T, r_l = [-e_x 0 e_x 0] */
-    for (int i = 0; i < 12; i++) {
-        for (int j = 0; j < 12; j++) kloc[i][j] -= qg[i][j];
-        kloc[i][0] -= ga[i];
-        kloc[i][6] += ga[i];
+    for (int j = 0; j < 9; j++) { /* + s_x sum_k v_k (d eta_k)^T on the rows of the eta's */
+        double dq0 = 0.5 * (dq1[0][j] + dq2[0][j]), dqy = 0.5 * (dq1[1][j] + dq2[1][j]);
+        double deta = (dq0 - eta * dqy) / ql[1];
+        double d11 = (dq1[0][j] - eta11 * dqy) / ql[1], d12 = (dq1[1][j] - eta12 * dqy) / ql[1];
+        double d21 = (dq2[0][j] - eta21 * dqy) / ql[1], d22 = (dq2[1][j] - eta22 * dqy) / ql[1];
+        km[2][j] += -sx * deta / l;
+        km[3][j] += -sx * d12 / 2.0;
+        km[4][j] += sx * d11 / 2.0;
+        km[6][j] += -sx * d22 / 2.0;
+        km[7][j] += sx * d21 / 2.0;
     }
     /* k = E kloc E^T, block by block: Rr blk Rr^T; the symmetric part is
      * E sym(kloc) E^T, its lower blocks the transposes of the upper ones */
     if (sym)
-        for (int i = 0; i < 12; i++)
-            for (int j = i + 1; j < 12; j++) kloc[i][j] = kloc[j][i] = 0.5 * (kloc[i][j] + kloc[j][i]);
-    double rrt[9];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) rrt[3 * i + j] = rr[3 * j + i];
-    for (int ab = 0; ab < 4; ab++)
-        for (int bb = sym ? ab : 0; bb < 4; bb++) {
-            double blk[9], tmp[9], out[9];
+        for (int i = 0; i < 9; i++)
+            for (int j = i + 1; j < 9; j++) km[i][j] = km[j][i] = 0.5 * (km[i][j] + km[j][i]);
+    for (int ab = 0; ab < 3; ab++)
+        for (int bb = sym ? ab : 0; bb < 3; bb++) {
+            double t[9], out[9];
             for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++) blk[3 * i + j] = kloc[3 * ab + i][3 * bb + j];
-            mul3(rr, blk, tmp);
-            mul3(tmp, rrt, out);
+                for (int j = 0; j < 3; j++)
+                    t[3 * i + j] = rr[3 * i] * km[3 * ab][3 * bb + j] + rr[3 * i + 1] * km[3 * ab + 1][3 * bb + j] +
+                                   rr[3 * i + 2] * km[3 * ab + 2][3 * bb + j];
+            int gi = red[3 * ab], gj = red[3 * bb]; /* first global dof of the blocks */
             for (int i = 0; i < 3; i++)
                 for (int j = 0; j < 3; j++) {
-                    k[12 * (3 * ab + i) + 3 * bb + j] = out[3 * i + j];
-                    if (sym) k[12 * (3 * bb + j) + 3 * ab + i] = out[3 * i + j];
+                    out[3 * i + j] = t[3 * i] * rr[3 * j] + t[3 * i + 1] * rr[3 * j + 1] + t[3 * i + 2] * rr[3 * j + 2];
+                    k[12 * (gi + i) + gj + j] = out[3 * i + j];
+                    if (sym) k[12 * (gj + j) + gi + i] = out[3 * i + j];
                 }
         }
+    /* node 2's translations: k(2, b) = -k(1, b), k(a, 2) = -k(a, 1), k(2, 2) = k(1, 1) (blocks) */
+    for (int i = 0; i < 12; i++)
+        if (i < 6 || i > 8)
+            for (int j = 0; j < 3; j++) k[12 * i + 6 + j] = -k[12 * i + j];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 12; j++) k[12 * (6 + i) + j] = j >= 6 && j < 9 ? k[12 * i + j - 6] : -k[12 * i + j];
     return RS_OK;
 }
 
