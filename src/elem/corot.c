@@ -186,27 +186,37 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     g2[2] = g3[0] * da[1] - g3[1] * (1.0 + da[0]);
     double fdev[9]; /* F: columns a, g2, g3 */
     for (int i = 0; i < 3; i++) fdev[3 * i] = da[i], fdev[3 * i + 1] = g2[i], fdev[3 * i + 2] = g3[i];
-    double rr[9]; /* Rr = R0 (I + F), R0 = t0^T */
+    /* R0 F (columns R0 a, R0 g2, R0 g3) and Rr = R0 (I + F), R0 = t0^T */
+    double rf[9], rr[9];
     for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++)
-            rr[3 * i + j] = t0[3 * j + i] + t0[i] * fdev[j] + t0[3 + i] * fdev[3 + j] + t0[6 + i] * fdev[6 + j];
+        for (int j = 0; j < 3; j++) {
+            rf[3 * i + j] = t0[i] * fdev[j] + t0[3 + i] * fdev[3 + j] + t0[6 + i] * fdev[6 + j];
+            rr[3 * i + j] = t0[3 * j + i] + rf[3 * i + j];
+        }
     double r1[3] = {rr[0], rr[3], rr[6]}, r2[3] = {rr[1], rr[4], rr[7]};
     /* local rotations (N5): R_bar_i = Rr^T R_i R0 = (I + F)^T (I + Ebar_i),
-     * Ebar_i = R0^T E_i R0, deviation F^T + Ebar_i + F^T Ebar_i.  (Forming
-     * it in global axes instead, from R0 F R0^T and E_i, is cheaper but
-     * doubles the round-off of the moments at the equilibria of a sweep.) */
+     * Ebar_i = R0^T E_i R0, deviation F^T + Ebar_i + F^T Ebar_i.  Its log
+     * needs only the axial vector v and the trace of its skew and diagonal
+     * parts, and for a rotation Q axial(Q A Q^T) = Q axial(A), so with the
+     * deviation in global axes G = R0 F R0^T:
+     *   v = axial(F^T) + R0^T (axial(E_i) + axial(G^T E_i)),
+     *   trace = trace(F) + trace(E_i) + trace(G^T E_i),
+     * each term a deviation, and Ebar_i is never formed. */
+    double gdev[9], vf[3] = {0.5 * (fdev[5] - fdev[7]), 0.5 * (fdev[6] - fdev[2]), 0.5 * (fdev[1] - fdev[3])};
+    mul3(rf, t0, gdev);
     double th[2][3];
     for (int node = 0; node < 2; node++) {
         const double *e = node == 0 ? E1 : E2;
-        double et[9], eb[9], dev[9];
-        for (int i = 0; i < 3; i++) /* E_i R0 */
-            for (int j = 0; j < 3; j++) et[3 * i + j] = e[3 * i] * t0[3 * j] + e[3 * i + 1] * t0[3 * j + 1] + e[3 * i + 2] * t0[3 * j + 2];
-        mul3(t0, et, eb);
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 3; j++)
-                dev[3 * i + j] = fdev[3 * j + i] + eb[3 * i + j] +
-                                 (fdev[i] * eb[j] + fdev[3 + i] * eb[3 + j] + fdev[6 + i] * eb[6 + j]);
-        rot_log_dev(dev, th[node]);
+        double gte[9], w[3], v[3];
+        for (int i = 0; i < 3; i++) /* G^T E_i */
+            for (int j = 0; j < 3; j++) gte[3 * i + j] = gdev[i] * e[j] + gdev[3 + i] * e[3 + j] + gdev[6 + i] * e[6 + j];
+        w[0] = 0.5 * ((e[7] - e[5]) + (gte[7] - gte[5]));
+        w[1] = 0.5 * ((e[2] - e[6]) + (gte[2] - gte[6]));
+        w[2] = 0.5 * ((e[3] - e[1]) + (gte[3] - gte[1]));
+        matvec3(t0, w, v);
+        for (int i = 0; i < 3; i++) v[i] += vf[i];
+        double tr = (fdev[0] + fdev[4] + fdev[8]) + (e[0] + e[4] + e[8]) + (gte[0] + gte[4] + gte[8]);
+        rot_log_axial(v, 1.0 + 0.5 * tr, th[node]);
         if (!(dot3(th[node], th[node]) < 2.0)) return RS_ERR_NUMERIC; /* local rotation beyond 1.4 rad */
     }
     /* (N6) local forces f_l = K_l p_l */
@@ -335,9 +345,11 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     for (int b = 0; b < 3; b++) {
         double sq[9];
         skew3(n_loc + (b == 2 ? 9 : 3 * b), sq);
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 9; j++)
-                km[3 * b + i][j] -= sq[3 * i] * gr[0][j] + sq[3 * i + 1] * gr[1][j] + sq[3 * i + 2] * gr[2][j];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 9; j++) km[3 * b + i][j] -= sq[3 * i] * gr[0][j];
+            km[3 * b + i][2] -= sq[3 * i + 1] / l; /* G^T's rows e_z/l, -e_y/l */
+            km[3 * b + i][1] += sq[3 * i + 2] / l;
+        }
     }
     for (int i = 0; i < 9; i++) km[i][0] -= gr[0][i] * av[0] + gr[1][i] * av[1] + gr[2][i] * av[2];
     /* - s_x E (d row_0 of G^T) E^T: the variation of the eta's of (N7), which
@@ -352,13 +364,12 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
         double sq[9];
         skew3(node == 0 ? q1l : q2l, sq);
         double (*dqi)[9] = node == 0 ? dq1 : dq2;
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < 9; j++) {
-                double v = sq[3 * i] * gr[0][j] + sq[3 * i + 1] * gr[1][j] + sq[3 * i + 2] * gr[2][j];
-                int c = j - 3 * (1 + node); /* the node's own spin: reduced columns 3..5, 6..8 */
-                if (c >= 0 && c < 3) v -= sq[3 * i + c];
-                dqi[i][j] = v;
-            }
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 9; j++) dqi[i][j] = sq[3 * i] * gr[0][j];
+            dqi[i][2] += sq[3 * i + 1] / l;
+            dqi[i][1] -= sq[3 * i + 2] / l;
+            for (int c = 0; c < 3; c++) dqi[i][3 * (1 + node) + c] -= sq[3 * i + c]; /* the node's own spin */
+        }
     }
     for (int j = 0; j < 9; j++) { /* + s_x sum_k v_k (d eta_k)^T on the rows of the eta's */
         double dq0 = 0.5 * (dq1[0][j] + dq2[0][j]), dqy = 0.5 * (dq1[1][j] + dq2[1][j]);
@@ -395,8 +406,12 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     for (int i = 0; i < 12; i++)
         if (i < 6 || i > 8)
             for (int j = 0; j < 3; j++) k[12 * i + 6 + j] = -k[12 * i + j];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 12; j++) k[12 * (6 + i) + j] = j >= 6 && j < 9 ? k[12 * i + j - 6] : -k[12 * i + j];
+    for (int i = 0; i < 3; i++) {
+        double *row = k + 12 * (6 + i);
+        const double *row1 = k + 12 * i;
+        for (int j = 0; j < 6; j++) row[j] = -row1[j];
+        for (int j = 0; j < 3; j++) row[6 + j] = row1[j], row[9 + j] = -row1[9 + j];
+    }
     return RS_OK;
 }
 
