@@ -29,6 +29,17 @@ static inline void mul3(const double *restrict a, const double *restrict b, doub
     }
 }
 
+/* c = a b^T */
+static inline void mul3_abt(const double *restrict a, const double *restrict b, double *restrict c)
+{
+    for (int i = 0; i < 3; i++) {
+        const double a0 = a[3 * i], a1 = a[3 * i + 1], a2 = a[3 * i + 2];
+        c[3 * i] = a0 * b[0] + a1 * b[1] + a2 * b[2];
+        c[3 * i + 1] = a0 * b[3] + a1 * b[4] + a2 * b[5];
+        c[3 * i + 2] = a0 * b[6] + a1 * b[7] + a2 * b[8];
+    }
+}
+
 static inline void matvec3(const double *restrict a, const double *restrict v, double *restrict y)
 {
     for (int i = 0; i < 3; i++) y[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
@@ -88,9 +99,9 @@ static void rot_exp_dev(const double th[3], double r[9])
 static inline void ts_coefficients(double a2, double *c1, double *c2, double *nu)
 {
     if (a2 < 0.05 * 0.05) {
-        *c2 = 1.0 / 12.0 + a2 / 720.0 + a2 * a2 / 30240.0 + a2 * a2 * a2 / 1209600.0;
+        *c2 = 1.0 / 12.0 + a2 * (1.0 / 720.0 + a2 * (1.0 / 30240.0 + a2 * (1.0 / 1209600.0)));
         *c1 = 1.0 - a2 * *c2;
-        if (nu) *nu = 1.0 / 360.0 + a2 / 7560.0 + a2 * a2 / 201600.0 + a2 * a2 * a2 / 5987520.0;
+        if (nu) *nu = 1.0 / 360.0 + a2 * (1.0 / 7560.0 + a2 * (1.0 / 201600.0 + a2 * (1.0 / 5987520.0)));
     } else {
         double a = sqrt(a2);
         *c1 = 0.5 * a / tan(0.5 * a);
@@ -169,7 +180,8 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     double da[3], db[3], dc[3], g2[3], g3[3];
     matvec3(t0, du, da); /* R0^T du */
     da[0] -= ubar;
-    for (int i = 0; i < 3; i++) da[i] /= l; /* R0^T r1 - e_x */
+    double inv_l = 1.0 / l;
+    for (int i = 0; i < 3; i++) da[i] *= inv_l; /* R0^T r1 - e_x */
     matvec3(t0, dq_mean, db);                /* R0^T q - e_y = R0^T (q - e2) */
     /* (e_x + a) x (e_y + b) = e_z + c, expanded so that c has no cancellation */
     dc[0] = da[1] * db[2] - da[2] * (1.0 + db[1]);
@@ -233,23 +245,24 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     }
     /* (N7) the eta's of G^T: local components of q, q1, q2 over q_2 */
     double ql[2] = {dot3(r1, q), dot3(r2, q)};
-    double eta = ql[0] / ql[1];
-    double eta11 = dot3(r1, q1) / ql[1], eta12 = dot3(r2, q1) / ql[1];
-    double eta21 = dot3(r1, q2) / ql[1], eta22 = dot3(r2, q2) / ql[1];
+    double inv_q2 = 1.0 / ql[1];
+    double eta = ql[0] * inv_q2;
+    double eta11 = dot3(r1, q1) * inv_q2, eta12 = dot3(r2, q1) * inv_q2;
+    double eta21 = dot3(r1, q2) * inv_q2, eta22 = dot3(r2, q2) * inv_q2;
     /* (N8) f = N r + E P^T m_a, r = [-r1 0 r1 0], with P = [0 I 0 0; 0 0 0 I]
      * - [G^T; G^T] written out: n = P^T m_a has n_1 = (0, s_z/l, -(eta s_x +
      * s_y)/l) = -n_3, n_2 = m_a1 + (-eta12, eta11, 0) s_x/2 and n_4 = m_a2 +
      * (-eta22, eta21, 0) s_x/2, s = m_a1 + m_a2 */
     double sv[3] = {ma[0] + ma[3], ma[1] + ma[4], ma[2] + ma[5]};
     double n_loc[12] = {0.0,
-                        sv[2] / l,
-                        -(eta * sv[0] + sv[1]) / l,
+                        sv[2] * inv_l,
+                        -(eta * sv[0] + sv[1]) * inv_l,
                         ma[0] - 0.5 * eta12 * sv[0],
                         ma[1] + 0.5 * eta11 * sv[0],
                         ma[2],
                         0.0,
-                        -sv[2] / l,
-                        (eta * sv[0] + sv[1]) / l,
+                        -sv[2] * inv_l,
+                        (eta * sv[0] + sv[1]) * inv_l,
                         ma[3] - 0.5 * eta22 * sv[0],
                         ma[4] + 0.5 * eta21 * sv[0],
                         ma[5]};
@@ -313,45 +326,48 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
      * tangent is therefore formed on the 9 dofs (u_1, w_1, w_2) as km, the
      * local dofs red[c], and the rest filled in at the end. */
     static const int red[9] = {0, 1, 2, 3, 4, 5, 9, 10, 11};
-    /* (N7) G^T (3 x 9 of those columns, local components) */
-    const double gr[3][9] = {{0.0, 0.0, eta / l, eta12 / 2.0, -eta11 / 2.0, 0.0, eta22 / 2.0, -eta21 / 2.0, 0.0},
-                             {0.0, 0.0, 1.0 / l, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-                             {0.0, -1.0 / l, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
+    /* (N7) G^T on those columns (local components): its first row g0,
+     * nonzero on the columns g0_cols only, then e_z^T/l and -e_y^T/l */
+    const double g0[9] = {0.0, 0.0, eta * inv_l, eta12 / 2.0, -eta11 / 2.0, 0.0, eta22 / 2.0, -eta21 / 2.0, 0.0};
+    static const int g0_cols[5] = {2, 3, 4, 6, 7};
     /* km = B_l^T K_a B_l with B_l = S - [0; G^T; G^T], S = [-e_x 0 e_x 0;
      * 0 I 0 0; 0 0 0 I] (P = [0 I 0 0; 0 0 0 I] - [G^T; G^T], N7): first
      * W = K_a B_l = K_a S - K_s G^T with K_s = (K_a's columns w_1 + w_2),
-     * then km = S^T W - G (W's rows w_1 + w_2); G^T's last two rows are
-     * e_z/l and -e_y/l */
+     * then km = S^T W - G (W's rows w_1 + w_2) */
     double wb[7][9], km[9][9];
     for (int i = 0; i < 7; i++) {
         double ks[3] = {ka[i][1] + ka[i][4], ka[i][2] + ka[i][5], ka[i][3] + ka[i][6]};
         const double ksel[9] = {-ka[i][0], 0.0, 0.0, ka[i][1], ka[i][2], ka[i][3], ka[i][4], ka[i][5], ka[i][6]};
-        for (int j = 0; j < 9; j++) wb[i][j] = ksel[j] - ks[0] * gr[0][j];
-        wb[i][2] -= ks[1] / l;
-        wb[i][1] += ks[2] / l;
+        for (int j = 0; j < 9; j++) wb[i][j] = ksel[j];
+        for (int n = 0; n < 5; n++) wb[i][g0_cols[n]] -= ks[0] * g0[g0_cols[n]];
+        wb[i][2] -= ks[1] * inv_l;
+        wb[i][1] += ks[2] * inv_l;
     }
     for (int j = 0; j < 9; j++) {
         double ws[3] = {wb[1][j] + wb[4][j], wb[2][j] + wb[5][j], wb[3][j] + wb[6][j]};
         const double wsel[9] = {-wb[0][j], 0.0, 0.0, wb[1][j], wb[2][j], wb[3][j], wb[4][j], wb[5][j], wb[6][j]};
-        for (int i = 0; i < 9; i++) km[i][j] = wsel[i] - gr[0][i] * ws[0];
-        km[2][j] -= ws[1] / l;
-        km[1][j] += ws[2] / l;
+        for (int i = 0; i < 9; i++) km[i][j] = wsel[i];
+        for (int n = 0; n < 5; n++) km[g0_cols[n]][j] -= g0[g0_cols[n]] * ws[0];
+        km[2][j] -= ws[1] * inv_l;
+        km[1][j] += ws[2] * inv_l;
     }
     /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], locally D3 = diag(0, 1, 1)/l */
-    km[1][1] += N / l;
-    km[2][2] += N / l;
+    km[1][1] += N * inv_l;
+    km[2][2] += N * inv_l;
     /* - Q G^T + G a r_l^T, Q = [S(n_1); S(n_2); S(n_3); S(n_4)], n_3 = -n_1 */
-    double av[3] = {0.0, eta / l * (ma[0] + ma[3]) + (ma[1] + ma[4]) / l, (ma[2] + ma[5]) / l};
+    double av[3] = {0.0, eta * inv_l * (ma[0] + ma[3]) + (ma[1] + ma[4]) * inv_l, (ma[2] + ma[5]) * inv_l};
     for (int b = 0; b < 3; b++) {
         double sq[9];
         skew3(n_loc + (b == 2 ? 9 : 3 * b), sq);
         for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 9; j++) km[3 * b + i][j] -= sq[3 * i] * gr[0][j];
-            km[3 * b + i][2] -= sq[3 * i + 1] / l; /* G^T's rows e_z/l, -e_y/l */
-            km[3 * b + i][1] += sq[3 * i + 2] / l;
+            for (int n = 0; n < 5; n++) km[3 * b + i][g0_cols[n]] -= sq[3 * i] * g0[g0_cols[n]];
+            km[3 * b + i][2] -= sq[3 * i + 1] * inv_l;
+            km[3 * b + i][1] += sq[3 * i + 2] * inv_l;
         }
     }
-    for (int i = 0; i < 9; i++) km[i][0] -= gr[0][i] * av[0] + gr[1][i] * av[1] + gr[2][i] * av[2];
+    for (int n = 0; n < 5; n++) km[g0_cols[n]][0] -= g0[g0_cols[n]] * av[0];
+    km[2][0] -= av[1] * inv_l;
+    km[1][0] += av[2] * inv_l;
     /* - s_x E (d row_0 of G^T) E^T: the variation of the eta's of (N7), which
      * multiply the sum of the torsional moments s_x = m_a1x + m_a2x.  With
      * the local spins dw_r = G^T dp (frame) and dw_i (nodes),
@@ -365,18 +381,18 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
         skew3(node == 0 ? q1l : q2l, sq);
         double (*dqi)[9] = node == 0 ? dq1 : dq2;
         for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 9; j++) dqi[i][j] = sq[3 * i] * gr[0][j];
-            dqi[i][2] += sq[3 * i + 1] / l;
-            dqi[i][1] -= sq[3 * i + 2] / l;
+            for (int j = 0; j < 9; j++) dqi[i][j] = sq[3 * i] * g0[j];
+            dqi[i][2] += sq[3 * i + 1] * inv_l;
+            dqi[i][1] -= sq[3 * i + 2] * inv_l;
             for (int c = 0; c < 3; c++) dqi[i][3 * (1 + node) + c] -= sq[3 * i + c]; /* the node's own spin */
         }
     }
     for (int j = 0; j < 9; j++) { /* + s_x sum_k v_k (d eta_k)^T on the rows of the eta's */
         double dq0 = 0.5 * (dq1[0][j] + dq2[0][j]), dqy = 0.5 * (dq1[1][j] + dq2[1][j]);
-        double deta = (dq0 - eta * dqy) / ql[1];
-        double d11 = (dq1[0][j] - eta11 * dqy) / ql[1], d12 = (dq1[1][j] - eta12 * dqy) / ql[1];
-        double d21 = (dq2[0][j] - eta21 * dqy) / ql[1], d22 = (dq2[1][j] - eta22 * dqy) / ql[1];
-        km[2][j] += -sx * deta / l;
+        double deta = (dq0 - eta * dqy) * inv_q2;
+        double d11 = (dq1[0][j] - eta11 * dqy) * inv_q2, d12 = (dq1[1][j] - eta12 * dqy) * inv_q2;
+        double d21 = (dq2[0][j] - eta21 * dqy) * inv_q2, d22 = (dq2[1][j] - eta22 * dqy) * inv_q2;
+        km[2][j] += -sx * deta * inv_l;
         km[3][j] += -sx * d12 / 2.0;
         km[4][j] += sx * d11 / 2.0;
         km[6][j] += -sx * d22 / 2.0;
@@ -389,15 +405,14 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
             for (int j = i + 1; j < 9; j++) km[i][j] = km[j][i] = 0.5 * (km[i][j] + km[j][i]);
     for (int ab = 0; ab < 3; ab++)
         for (int bb = sym ? ab : 0; bb < 3; bb++) {
-            double t[9], out[9];
+            double blk[9], t[9], out[9];
             for (int i = 0; i < 3; i++)
-                for (int j = 0; j < 3; j++)
-                    t[3 * i + j] = rr[3 * i] * km[3 * ab][3 * bb + j] + rr[3 * i + 1] * km[3 * ab + 1][3 * bb + j] +
-                                   rr[3 * i + 2] * km[3 * ab + 2][3 * bb + j];
+                for (int j = 0; j < 3; j++) blk[3 * i + j] = km[3 * ab + i][3 * bb + j];
+            mul3(rr, blk, t);
+            mul3_abt(t, rr, out);
             int gi = red[3 * ab], gj = red[3 * bb]; /* first global dof of the blocks */
             for (int i = 0; i < 3; i++)
                 for (int j = 0; j < 3; j++) {
-                    out[3 * i + j] = t[3 * i] * rr[3 * j] + t[3 * i + 1] * rr[3 * j + 1] + t[3 * i + 2] * rr[3 * j + 2];
                     k[12 * (gi + i) + gj + j] = out[3 * i + j];
                     if (sym) k[12 * (gj + j) + gi + i] = out[3 * i + j];
                 }
