@@ -238,7 +238,7 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
         fl[i] = kl[i][0] * pl[0] + kl[i][1] * pl[1] + kl[i][2] * pl[2] + kl[i][3] * pl[3] + kl[i][4] * pl[4] +
                 kl[i][5] * pl[5] + kl[i][6] * pl[6];
     /* (N5) moments conjugate to the local spins: m_a = Ts^-T m */
-    double c1[2], c2[2], nu[2], ma[6];
+    double c1[2], c2[2], nu[2] = {0.0, 0.0}, ma[6];
     for (int node = 0; node < 2; node++) {
         ts_coefficients(dot3(th[node], th[node]), &c1[node], &c2[node], k ? &nu[node] : NULL);
         ts_inverse_transpose_apply(th[node], c1[node], c2[node], fl + 1 + 3 * node, ma + 3 * node);
