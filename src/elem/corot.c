@@ -45,11 +45,6 @@ static inline void matvec3(const double *restrict a, const double *restrict v, d
     for (int i = 0; i < 3; i++) y[i] = a[3 * i] * v[0] + a[3 * i + 1] * v[1] + a[3 * i + 2] * v[2];
 }
 
-static inline void matTvec3(const double *restrict a, const double *restrict v, double *restrict y)
-{
-    for (int i = 0; i < 3; i++) y[i] = a[i] * v[0] + a[3 + i] * v[1] + a[6 + i] * v[2];
-}
-
 /* Rotation vector theta (|theta| < pi, N2) of the rotation R = I + dev given
  * by the axial vector v of its skew part, v = sin(a) n, and c = cos a =
  * 1 + trace(dev)/2: theta = (a / sin a) v.  Taken from the deviation, small
