@@ -282,20 +282,22 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
     double ka[7][7], w[7][7];
     for (int i = 0; i < 7; i++) {
         w[i][0] = kl[i][0];
-        for (int node = 0; node < 2; node++)
-            for (int j = 0; j < 3; j++) {
-                const double *tn = tinv[node], *kr = kl[i] + 1 + 3 * node;
-                w[i][1 + 3 * node + j] = kr[0] * tn[j] + kr[1] * tn[3 + j] + kr[2] * tn[6 + j];
-            }
+        for (int node = 0; node < 2; node++) {
+            const double *tn = tinv[node], *kr = kl[i] + 1 + 3 * node;
+            double *wr = w[i] + 1 + 3 * node;
+            wr[0] = kr[0] * tn[0] + kr[1] * tn[3] + kr[2] * tn[6];
+            wr[1] = kr[0] * tn[1] + kr[1] * tn[4] + kr[2] * tn[7];
+            wr[2] = kr[0] * tn[2] + kr[1] * tn[5] + kr[2] * tn[8];
+        }
     }
-    for (int j = 0; j < 7; j++) {
-        ka[0][j] = w[0][j];
-        for (int node = 0; node < 2; node++)
-            for (int i = 0; i < 3; i++) {
-                const double *tn = tinv[node];
-                int r = 1 + 3 * node;
-                ka[r + i][j] = tn[i] * w[r][j] + tn[3 + i] * w[r + 1][j] + tn[6 + i] * w[r + 2][j];
-            }
+    memcpy(ka[0], w[0], sizeof ka[0]);
+    for (int node = 0; node < 2; node++) {
+        const double *tn = tinv[node], *w0 = w[1 + 3 * node], *w1 = w[2 + 3 * node], *w2 = w[3 + 3 * node];
+        for (int i = 0; i < 3; i++) {
+            double *kr = ka[1 + 3 * node + i];
+            const double t0i = tn[i], t1i = tn[3 + i], t2i = tn[6 + i];
+            for (int j = 0; j < 7; j++) kr[j] = t0i * w0[j] + t1i * w1[j] + t2i * w2[j];
+        }
     }
     for (int node = 0; node < 2; node++) {
         /* K_h = [c2 (th m^T - 2 m th^T + (th.m) I) + nu S(th)^2 m th^T - S(m)/2] Ts^-1 */
@@ -329,22 +331,24 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
      * 0 I 0 0; 0 0 0 I] (P = [0 I 0 0; 0 0 0 I] - [G^T; G^T], N7): first
      * W = K_a B_l = K_a S - K_s G^T with K_s = (K_a's columns w_1 + w_2),
      * then km = S^T W - G (W's rows w_1 + w_2) */
-    double wb[7][9], km[9][9];
+    double wb[7][9], km[9][9], ws[3][9];
     for (int i = 0; i < 7; i++) {
-        double ks[3] = {ka[i][1] + ka[i][4], ka[i][2] + ka[i][5], ka[i][3] + ka[i][6]};
-        const double ksel[9] = {-ka[i][0], 0.0, 0.0, ka[i][1], ka[i][2], ka[i][3], ka[i][4], ka[i][5], ka[i][6]};
-        for (int j = 0; j < 9; j++) wb[i][j] = ksel[j];
-        for (int n = 0; n < 5; n++) wb[i][g0_cols[n]] -= ks[0] * g0[g0_cols[n]];
-        wb[i][2] -= ks[1] * inv_l;
-        wb[i][1] += ks[2] * inv_l;
+        double ks[3] = {ka[i][1] + ka[i][4], ka[i][2] + ka[i][5], ka[i][3] + ka[i][6]}, *wr = wb[i];
+        wr[0] = -ka[i][0], wr[1] = 0.0, wr[2] = 0.0;
+        for (int c = 0; c < 6; c++) wr[3 + c] = ka[i][1 + c];
+        const double ks0 = ks[0];
+        for (int n = 0; n < 5; n++) wr[g0_cols[n]] -= ks0 * g0[g0_cols[n]];
+        wr[2] -= ks[1] * inv_l;
+        wr[1] += ks[2] * inv_l;
     }
-    for (int j = 0; j < 9; j++) {
-        double ws[3] = {wb[1][j] + wb[4][j], wb[2][j] + wb[5][j], wb[3][j] + wb[6][j]};
-        const double wsel[9] = {-wb[0][j], 0.0, 0.0, wb[1][j], wb[2][j], wb[3][j], wb[4][j], wb[5][j], wb[6][j]};
-        for (int i = 0; i < 9; i++) km[i][j] = wsel[i];
-        for (int n = 0; n < 5; n++) km[g0_cols[n]][j] -= g0[g0_cols[n]] * ws[0];
-        km[2][j] -= ws[1] * inv_l;
-        km[1][j] += ws[2] * inv_l;
+    for (int c = 0; c < 3; c++)
+        for (int j = 0; j < 9; j++) ws[c][j] = wb[1 + c][j] + wb[4 + c][j];
+    for (int j = 0; j < 9; j++) km[0][j] = -wb[0][j], km[1][j] = ws[2][j] * inv_l, km[2][j] = -ws[1][j] * inv_l;
+    memcpy(km[3], wb[1], 6 * sizeof km[3]); /* rows w_1, w_2: W's rows 1..6 */
+    for (int n = 0; n < 5; n++) {
+        int i = g0_cols[n];
+        const double gi = g0[i];
+        for (int j = 0; j < 9; j++) km[i][j] -= gi * ws[0][j];
     }
     /* + N D, D = [D3 0 -D3 0; 0; -D3 0 D3 0; 0], locally D3 = diag(0, 1, 1)/l */
     km[1][1] += N * inv_l;
@@ -355,7 +359,8 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
         double sq[9];
         skew3(n_loc + (b == 2 ? 9 : 3 * b), sq);
         for (int i = 0; i < 3; i++) {
-            for (int n = 0; n < 5; n++) km[3 * b + i][g0_cols[n]] -= sq[3 * i] * g0[g0_cols[n]];
+            const double si = sq[3 * i];
+            for (int n = 0; n < 5; n++) km[3 * b + i][g0_cols[n]] -= si * g0[g0_cols[n]];
             km[3 * b + i][2] -= sq[3 * i + 1] * inv_l;
             km[3 * b + i][1] += sq[3 * i + 2] * inv_l;
         }
@@ -376,7 +381,8 @@ int rs_corot_element(const double klv[49], const double X1[3], const double X2[3
         skew3(node == 0 ? q1l : q2l, sq);
         double (*dqi)[9] = node == 0 ? dq1 : dq2;
         for (int i = 0; i < 3; i++) {
-            for (int j = 0; j < 9; j++) dqi[i][j] = sq[3 * i] * g0[j];
+            const double si = sq[3 * i];
+            for (int j = 0; j < 9; j++) dqi[i][j] = si * g0[j];
             dqi[i][2] += sq[3 * i + 1] * inv_l;
             dqi[i][1] -= sq[3 * i + 2] * inv_l;
             for (int c = 0; c < 3; c++) dqi[i][3 * (1 + node) + c] -= sq[3 * i + c]; /* the node's own spin */
