@@ -6,8 +6,7 @@
 
 #include <omp.h>
 
-#include "rs_elem.h"
-#include "rs_model.h"
+#include "nl_impl.h"
 
 /* Equations (N1)...(N12) are those of docs/nonlinear.md. */
 
@@ -23,39 +22,8 @@ void rs_nl_options_default(rs_nl_options *o)
     o->predictor = 1;
 }
 
-#define NL_COIL_CLASH -0.05 /* relative axial gap of two nodes one turn apart: a clash */
 
-typedef struct nl_work {
-    const rs_model *m;
-    rs_diag *d;
-    rs_nl_options opt;
-    rs_section sec;
-    int n_elem;
-    int *elem;        /* n_elem x 2 node indices */
-    double *t0;       /* n_elem x 9 reference frames (rows e1 e2 e3) */
-    double *kl;       /* n_elem x 49 local stiffnesses (N6) */
-    double *ut;       /* n_node x 3 translations [m] */
-    double *rot;      /* n_node x 9 nodal rotation from the reference, minus I */
-    double *fixcur;   /* n_fixed: value now imposed on each constrained dof [m, rad] */
-    double *fint, *fext, *res, *du, *dfix, *xp, *rhs;
-    double *rprev;    /* n_fixed: reactions of the previous iterate */
-    double lref;      /* model size [m] */
-    double wire_d;    /* [m] */
-    int n_pair;       /* node pairs one turn apart along the wire, for the coil-contact check */
-    int *pair;        /* n_pair x 2 */
-    rs_triplet *kt;   /* tangent, full element blocks */
-    int kt_laid;      /* kt's rows and columns are those of every tangent assembly */
-    rs_solver *solver;
-    int iterations;   /* total Newton iterations */
-    double rho;       /* fast sweep: residual ratio of the last corrector iteration of the offset's last point */
-    int last_it;      /* fast sweep: the iteration at which that point converged (0: none yet) */
-    /* last residual evaluation */
-    double res_force, res_moment, fref;
-    /* saved state for step cuts */
-    double *s_ut, *s_rot, *s_fix;
-} nl_work;
-
-static void nl_free(nl_work *w)
+void nl_free(nl_work *w)
 {
     if (!w) return;
     free(w->elem);
@@ -76,6 +44,12 @@ static void nl_free(nl_work *w)
     free(w->s_ut);
     free(w->s_rot);
     free(w->s_fix);
+    free(w->path.keep_ut);
+    free(w->path.keep_rot);
+    free(w->path.eig_y);
+    free(w->path.eig_x);
+    free(w->path.eig_g);
+    free(w->path.fixed_spin);
     rs_triplet_free(w->kt);
     rs_solver_free(w->solver);
     free(w);
@@ -90,7 +64,7 @@ static void nl_reset(nl_work *w)
     memset(w->fixcur, 0, ((size_t)m->n_fixed + 1) * sizeof *w->fixcur);
 }
 
-static void nl_save(nl_work *w, int restore)
+void nl_save(nl_work *w, int restore)
 {
     size_t nn = (size_t)w->m->n_node, nf = (size_t)w->m->n_fixed + 1;
     if (restore) {
@@ -105,7 +79,7 @@ static void nl_save(nl_work *w, int restore)
 }
 
 /* Internal forces (and the symmetrised tangent into w->kt) at the current state. */
-static int nl_assemble(nl_work *w, int tangent)
+int nl_assemble(nl_work *w, int tangent)
 {
     const rs_model *m = w->m;
     memset(w->fint, 0, (size_t)m->n_dof * sizeof *w->fint);
@@ -140,7 +114,7 @@ static int nl_assemble(nl_work *w, int tangent)
 
 /* External load omega^2 G (x0 + u) + lambda f_dead (N10) and the residual
  * fint - fext; norms on the free dofs, reactions at the fixed ones. */
-static void nl_residual(nl_work *w, double omega, double z_a, double lambda, const double *f_dead)
+void nl_residual(nl_work *w, double omega, double z_a, double lambda, const double *f_dead)
 {
     const rs_model *m = w->m;
     size_t n = (size_t)m->n_dof;
@@ -173,7 +147,14 @@ static void nl_residual(nl_work *w, double omega, double z_a, double lambda, con
     w->fref = fref > 1e-300 ? fref : 1e-300;
 }
 
-#define NL_UNSTABLE 100 /* converged, but the tangent is not positive definite */
+/* Apply the increment w->du (translations, spatial spins: N2) to the state. */
+void nl_update(nl_work *w)
+{
+    for (int i = 0; i < w->m->n_node; i++) {
+        for (int c = 0; c < 3; c++) w->ut[3 * i + c] += w->du[6 * i + c];
+        rs_rotation_spin_update(w->du + 6 * i + 3, w->rot + 9 * i);
+    }
+}
 
 /* Newton at fixed (omega, z_a, lambda): the constrained dofs go to lambda
  * times their prescribed values.  RS_OK; RS_CRITICAL (a tangent was not
@@ -230,10 +211,7 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
         st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
         if (st != RS_OK) return st;
         w->iterations++;
-        for (int i = 0; i < m->n_node; i++) {
-            for (int c = 0; c < 3; c++) w->ut[3 * i + c] += w->du[6 * i + c];
-            rs_rotation_spin_update(w->du + 6 * i + 3, w->rot + 9 * i);
-        }
+        nl_update(w);
         for (int k = 0; k < m->n_fixed; k++) {
             w->fixcur[k] += w->dfix[k];
             w->dfix[k] = 0.0;
@@ -242,7 +220,7 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
     }
 }
 
-static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, rs_diag *d)
+nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, rs_diag *d)
 {
     nl_work *w = calloc(1, sizeof *w);
     if (!w) {
@@ -364,7 +342,7 @@ static nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_opti
  * RS_CRITICAL (a step could not be completed because the tangent lost
  * positive definiteness, or the equilibrium reached is unstable),
  * RS_ERR_NUMERIC (no convergence), RS_ERR_NOMEM. */
-static int nl_march(nl_work *w, int stage, double p0, double p1, double z_a, const double *f_dead, int check_end)
+int nl_march(nl_work *w, int stage, double p0, double p1, double z_a, const double *f_dead, int check_end)
 {
     double p = p0, h = stage == 1 ? (p1 - p0) / (w->opt.load_steps > 0 ? w->opt.load_steps : 1) : p1 - p0;
     int cuts = 0, last = RS_OK;
@@ -396,7 +374,7 @@ static int nl_march(nl_work *w, int stage, double p0, double p1, double z_a, con
 
 /* Smallest axial gap between turns less the wire diameter, relative to d:
  * below -0.05 the coils would pass through each other (no contact model). */
-static double nl_coil_gap(const nl_work *w)
+double nl_coil_gap(const nl_work *w)
 {
     const rs_model *m = w->m;
     double worst = HUGE_VAL;
@@ -410,7 +388,7 @@ static double nl_coil_gap(const nl_work *w)
 
 
 /* The point result from the last converged residual evaluation. */
-static void nl_point(const nl_work *w, double omega, double z_a, rs_model_point *pt, double *r)
+void nl_point(const nl_work *w, double omega, double z_a, rs_model_point *pt, double *r)
 {
     const rs_model *m = w->m;
     for (int k = 0; k < m->n_fixed; k++) r[k] = w->res[m->fixed[k]];
@@ -432,7 +410,7 @@ static void nl_displacement(const nl_work *w, double *u)
     }
 }
 
-static int mark_point(nl_work *w, int st, double omega, double z_a, rs_model_point *pt)
+int nl_mark_point(nl_work *w, int st, double omega, double z_a, rs_model_point *pt)
 {
     memset(pt, 0, sizeof *pt);
     pt->omega = omega;
@@ -472,7 +450,7 @@ int rs_model_solve_nonlinear(const rs_model *m, const rs_spring *s, const rs_nl_
         nl_point(w, omega, z_a, pt, r);
         if (u) nl_displacement(w, u);
     } else if (st == RS_CRITICAL || st == RS_ERR_NUMERIC || st == RS_ERR_PHYSICS) {
-        st = mark_point(w, st, omega, z_a, pt);
+        st = nl_mark_point(w, st, omega, z_a, pt);
         if (u)
             for (int k = 0; k < m->n_dof; k++) u[k] = NAN;
     }
@@ -486,169 +464,6 @@ int rs_model_sweep_nonlinear(const rs_model *m, const rs_spring *s, int n_speed,
                              const double *z_a, rs_model_point *out, rs_diag *d)
 {
     return rs_model_sweep_nonlinear_opt(m, s, NULL, n_speed, omega, n_offset, z_a, out, d);
-}
-
-/* ---- the fast sweep: tangent predictor, modified Newton (docs/nonlinear.md 3) ---- */
-
-/* Apply the increment w->du (translations, spatial spins) to the state. */
-static void nl_update(nl_work *w)
-{
-    for (int i = 0; i < w->m->n_node; i++) {
-        for (int c = 0; c < 3; c++) w->ut[3 * i + c] += w->du[6 * i + c];
-        rs_rotation_spin_update(w->du + 6 * i + 3, w->rot + 9 * i);
-    }
-}
-
-/* The tangent K_T - omega^2 G at the current state, factorised. */
-static int nl_factor_here(nl_work *w, double omega)
-{
-    int st = nl_assemble(w, 1);
-    if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
-    st = rs_solver_set_stiffness(w->solver, w->kt);
-    return st == RS_OK ? rs_solver_factorize(w->solver, omega) : st;
-}
-
-/* From the equilibrium at omega0, whose tangent is factorised in the solver,
- * to omega1 at z_a (stage 2, no prescribed increments): the tangent
- * predictor (K_T - omega0^2 G) du/ds = G (x0 + u), s = omega^2 (N10-N11
- * differentiated along the path), then Newton iterations on the same
- * factorisation while the residual falls at least 3x per iteration, a new
- * tangent otherwise.  Same convergence test as nl_newton (rtol, reaction
- * change; the round-off stall accepted only after a full Newton step); at
- * convergence the tangent is factorised there (the stability check, and the
- * factorisation for the next step).  RS_OK, NL_UNSTABLE, RS_CRITICAL (a
- * tangent on the way was not definite), RS_ERR_NUMERIC (no convergence in
- * max_iter), RS_ERR_NOMEM: on failure the caller restores the state. */
-static int nl_step_fast(nl_work *w, double omega0, double omega1, double z_a)
-{
-    const rs_model *m = w->m;
-    size_t n = (size_t)m->n_dof;
-    for (int k = 0; k < m->n_fixed; k++) w->dfix[k] = 0.0;
-    for (int i = 0; i < m->n_node; i++)
-        for (int c = 0; c < 6; c++) {
-            size_t k = 6 * (size_t)i + (size_t)c;
-            w->xp[k] = m->pos[k] + z_a * m->shift[k] + (c < 3 ? w->ut[3 * i + c] : 0.0);
-        }
-    rs_triplet_mult(m->G, w->xp, w->rhs);
-    double ds = omega1 * omega1 - omega0 * omega0;
-    for (size_t k = 0; k < n; k++) w->rhs[k] *= ds;
-    int st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
-    if (st != RS_OK) return st;
-    nl_update(w);
-    double prev = HUGE_VAL, prev2 = HUGE_VAL, dr_prev = HUGE_VAL, first = -1.0;
-    int fresh = 0; /* the factorisation belongs to the current iterate's tangent */
-    for (int it = 0;; it++) {
-        /* the tangent comes with the residual where this iterate is
-         * expected to converge (the stability check needs it there; its
-         * internal forces are the residual's): residual and reaction change
-         * extrapolated to half their tolerances by the larger of the
-         * last iteration's ratio and the last point's last ratio (the
-         * modified iteration's contraction); at the first corrector
-         * iteration, when the last point converged there with a ratio that
-         * does the same.  A wrong guess is not lost: that tangent then makes
-         * a full Newton step */
-        int with_tangent = 0;
-        if (it == 1)
-            with_tangent = w->last_it == 1 && prev * w->rho <= 0.5 * w->opt.rtol;
-        else if (it >= 2) {
-            double ratio = fmax(prev / prev2, w->rho);
-            with_tangent = ratio < 1.0 && prev * ratio <= 0.5 * w->opt.rtol && dr_prev * ratio <= 0.5 * w->opt.reaction_rtol;
-        }
-        st = nl_assemble(w, with_tangent);
-        if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
-        nl_residual(w, omega1, z_a, 1.0, NULL);
-        double rf = w->res_force / w->fref, rm = w->res_moment / (w->fref * w->lref), dr = 0.0;
-        for (int k = 0; k < m->n_fixed; k++) {
-            double r = w->res[m->fixed[k]], scale = m->fixed[k] % 6 < 3 ? 1.0 : w->lref;
-            dr = fmax(dr, fabs(r - w->rprev[k]) / scale);
-            w->rprev[k] = r;
-        }
-        dr /= w->fref;
-        if (w->opt.monitor) w->opt.monitor(w->opt.ctx, 2, omega1, it, rf, rm);
-        if (!isfinite(rf) || !isfinite(rm)) return RS_ERR_NUMERIC;
-        double worst = fmax(rf, rm);
-        int small = worst <= w->opt.rtol || (fresh && it >= 2 && worst <= 1e3 * w->opt.rtol && worst > 0.3 * prev);
-        double rho_here = it >= 1 ? worst / prev : w->rho;
-        if (small && it > 0 && dr <= w->opt.reaction_rtol) {
-            w->last_it = it;
-            w->rho = rho_here;
-            st = with_tangent ? rs_solver_set_stiffness(w->solver, w->kt) : RS_OK;
-            st = st != RS_OK ? st : with_tangent ? rs_solver_factorize(w->solver, omega1) : nl_factor_here(w, omega1);
-            return st == RS_CRITICAL ? NL_UNSTABLE : st;
-        }
-        if (it <= 1) first = fmax(first, worst);
-        if (it >= w->opt.max_iter || (it >= 3 && worst > 1e3 * first)) return RS_ERR_NUMERIC;
-        fresh = 0;
-        if (with_tangent) { /* the tangent is here: a full Newton step */
-            st = rs_solver_set_stiffness(w->solver, w->kt);
-            if (st == RS_OK) st = rs_solver_factorize(w->solver, omega1);
-            if (st != RS_OK) return st;
-            fresh = 1;
-        } else if (it > 0 && !(worst <= 0.3 * prev)) { /* slow: a new tangent (full Newton) */
-            st = nl_factor_here(w, omega1);
-            if (st != RS_OK) return st;
-            nl_residual(w, omega1, z_a, 1.0, NULL); /* nl_assemble(w, 1) recomputed fint: same values */
-            fresh = 1;
-        }
-        prev2 = prev;
-        prev = worst;
-        dr_prev = dr;
-        for (size_t k = 0; k < n; k++) w->rhs[k] = -w->res[k];
-        st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
-        if (st != RS_OK) return st;
-        w->iterations++;
-        nl_update(w);
-    }
-}
-
-/* The speeds of one offset, each continued from the last (the state holds
- * the precompressed spring at rest on entry).  Marks the points of out
- * (stride n_offset); a failed point fails the faster ones of the offset. */
-static int nl_sweep_offset(nl_work *w, int pre, int n_speed, const int *order, const double *omega, double z_a,
-                           rs_model_point *out, int stride, double *r)
-{
-    int dead = pre, have = 0;
-    double w_prev = 0.0;
-    w->rho = 1.0; /* no guess for the first point: the same work whichever worker does the offset */
-    w->last_it = 0;
-    if (pre == RS_OK && w->opt.predictor) {
-        int fs = nl_factor_here(w, 0.0); /* the tangent at rest, for the first predictor */
-        if (fs == RS_ERR_NOMEM) return fs;
-        have = fs == RS_OK;
-    }
-    for (int q = 0; q < n_speed; q++) {
-        int i = order[q];
-        rs_model_point *pt = &out[(size_t)i * (size_t)stride];
-        int ps = dead;
-        if (ps == RS_OK) {
-            if (omega[i] == w_prev) {
-                ps = nl_march(w, 2, w_prev, w_prev, z_a, NULL, 1);
-            } else if (have) {
-                nl_save(w, 0);
-                ps = nl_step_fast(w, w_prev, omega[i], z_a);
-                if (ps == NL_UNSTABLE) ps = RS_CRITICAL;
-                if (ps != RS_OK && ps != RS_ERR_NOMEM && ps != RS_CRITICAL) { /* the careful path */
-                    nl_save(w, 1);
-                    ps = nl_march(w, 2, w_prev, omega[i], z_a, NULL, 1);
-                    have = 0;
-                }
-            } else {
-                ps = nl_march(w, 2, w_prev, omega[i], z_a, NULL, 1);
-            }
-            /* nl_march ends with the stability check: the tangent there is factorised */
-            if (ps == RS_OK && w->opt.predictor) have = 1;
-            if (ps == RS_OK && nl_coil_gap(w) < NL_COIL_CLASH) ps = RS_ERR_PHYSICS;
-            if (ps == RS_ERR_NOMEM) return ps;
-        }
-        if (ps == RS_OK) {
-            nl_point(w, omega[i], z_a, pt, r);
-            w_prev = omega[i];
-        } else {
-            mark_point(w, ps, omega[i], z_a, pt);
-            dead = ps;
-        }
-    }
-    return RS_OK;
 }
 
 int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, int n_speed,
@@ -726,7 +541,7 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
                 memcpy(w->rot, pre_rot, nn * 9 * sizeof *pre_rot);
                 memcpy(w->fixcur, pre_fix, nf * sizeof *pre_fix);
             }
-            int sj = nl_sweep_offset(w, pre, n_speed, order, omega, z_a[j], out + j, n_offset,
+            int sj = nl_path_follow(w, pre, n_speed, order, omega, z_a[j], out + j, n_offset,
                                      r + nf * (size_t)omp_get_thread_num());
             if (sj != RS_OK) {
 #pragma omp critical(rs_nl_sweep_failed)
@@ -791,7 +606,7 @@ int rs_model_nonlinear_tangents(const rs_model *m, const rs_spring *s, const rs_
             w_prev = omega[i];
             st = fn(ctx, i, &pt, w->kt);
         } else {
-            mark_point(w, ps, omega[i], z_a, &pt);
+            nl_mark_point(w, ps, omega[i], z_a, &pt);
             dead = ps;
             st = fn(ctx, i, &pt, NULL);
         }
