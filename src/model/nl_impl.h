@@ -8,7 +8,7 @@
 #include "rs_model.h"
 
 #define NL_UNSTABLE 100 /* converged, but the tangent is not positive definite */
-#define NL_KEEP 32      /* fast path: converged points kept (predictor, and stability rechecks since an anchor) */
+#define NL_KEEP 64      /* fast path: converged points kept (predictor, and stability rechecks since an anchor) */
 
 /* The fast path's state for one offset (docs/nonlinear.md 3). */
 typedef struct nl_path {

@@ -9,8 +9,10 @@
 #include "nl_impl.h"
 
 /* docs/nonlinear.md 3 explains the fast path; the constants are its. */
-#define NL_PREDICTOR_POINTS 4 /* the predictor's polynomial in s runs through the newest 4 points (cubic) */
+#define NL_PREDICTOR_POINTS 5 /* the predictor's polynomial in s runs through the newest 5 points (quartic) */
 #define NL_PREDICTOR_FAR 1e-3 /* predictor residual (relative) beyond which the step takes the careful path */
+#define NL_NEAR 100.0         /* a residual within 100 rtol is near: slow contraction there keeps the old tangent */
+#define NL_NEAR_ITER 4        /* ... for up to 4 iterations */
 #define NL_MARGIN_USE 0.5     /* an anchor covers s up to anchor_s + 0.5 anchor_mu */
 #define NL_DRIFT 0.1          /* margin drift (relative) below which anchors are spaced out further */
 #define NL_POWER_MAX 40       /* power iterations for the margin */
@@ -247,12 +249,27 @@ static int settle(nl_work *w, int *failed_dof)
 
 /* ---- the fast step ------------------------------------------------------------ */
 
+/* The state is meant to be the equilibrium at omega already (the speed
+ * repeats, or the first is 0 and the state the precompression): one residual
+ * evaluation confirms it (rtol) and gives the point's reactions. */
+static int same_point(nl_work *w, double omega, double z_a)
+{
+    int st = nl_assemble(w, 0);
+    if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
+    nl_residual(w, omega, z_a, 1.0, NULL);
+    double worst = fmax(w->res_force / w->fref, w->res_moment / (w->fref * w->lref));
+    if (w->opt.monitor) w->opt.monitor(w->opt.ctx, 2, omega, 0, w->res_force / w->fref, w->res_moment / (w->fref * w->lref));
+    for (int k = 0; k < w->m->n_fixed; k++) w->rprev[k] = w->res[w->m->fixed[k]];
+    return worst <= w->opt.rtol ? RS_OK : RS_ERR_NUMERIC;
+}
+
+
 /* From the converged point at omega0 to omega1 at z_a (stage 2, no
  * prescribed increments): the extrapolated predictor (with one kept point,
  * the tangent predictor (K_T - s0 G) du/ds = G (x0 + u) on the factorisation
  * held), then Newton iterations on the factorisation held (modified Newton)
- * while the residual falls at least 3x per iteration, a new tangent
- * otherwise (*refreshed set).  Same convergence test as nl_newton (rtol,
+ * while the residual falls at least 3x per iteration or is within NL_NEAR
+ * rtol, a new tangent otherwise (*refreshed set).  Same convergence test as nl_newton (rtol,
  * reaction change; the round-off stall accepted only after a full Newton
  * step).  No stability check here: the caller's anchors do it.  RS_OK,
  * RS_CRITICAL (a new tangent on the way was not positive definite: that
@@ -307,7 +324,9 @@ static int step_fast(nl_work *w, double omega0, double omega1, double z_a, int *
         if ((it == 0 && worst > NL_PREDICTOR_FAR) || (it > 0 && worst > prev) || it >= w->opt.max_iter)
             return RS_ERR_NUMERIC;
         fresh = 0;
-        if (it > 0 && !(worst <= 0.3 * prev)) { /* slow: a new tangent (full Newton) */
+        /* slow: a new tangent (full Newton); near the tolerance more
+         * iterations on the old one cost less than a new tangent does */
+        if (it > 0 && !(worst <= 0.3 * prev) && (worst > NL_NEAR * w->opt.rtol || it >= NL_NEAR_ITER)) {
             st = factor_here(w, omega1);
             if (st != RS_OK) return st;
             *refreshed = 1;
@@ -347,7 +366,7 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
     p->n_kept = p->n_prov = 0;
     p->margin_started = 0;
     p->anchor_s = p->anchor_mu = 0.0; /* no margin known: every point an anchor until there is one */
-    p->anchor_every = 4;
+    p->anchor_every = 16;
     if (pre == RS_OK) { /* the tangent at rest: the first anchor */
         int fs = anchor_here(w, 0.0, 1);
         if (fs == RS_ERR_NOMEM) return fs;
@@ -356,9 +375,17 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
     for (int q = 0; q < n_speed; q++) {
         int i = order[q];
         rs_model_point *pt = &out[(size_t)i * (size_t)stride];
-        int ps = dead, checked = 0, refreshed = 0, step_dof = -1;
+        int ps = dead, checked = 0, repeated = 0, refreshed = 0, step_dof = -1;
         if (ps == RS_OK) {
-            if (omega[i] != w_prev && have) {
+            if (omega[i] == w_prev && have) { /* the state is this speed's equilibrium already (or the rest) */
+                ps = same_point(w, omega[i], z_a);
+                if (ps == RS_OK)
+                    repeated = 1;
+                else {
+                    ps = nl_march(w, 2, w_prev, omega[i], z_a, NULL, 1);
+                    checked = 1;
+                }
+            } else if (have) {
                 nl_save(w, 0);
                 ps = step_fast(w, w_prev, omega[i], z_a, &refreshed);
                 if (ps != RS_OK && ps != RS_ERR_NOMEM) { /* the careful path, which decides as point by point */
@@ -377,7 +404,9 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
         if (dead == RS_OK && (ps == RS_OK || ps == RS_ERR_PHYSICS)) { /* a converged point */
             if (ps == RS_OK) nl_point(w, omega[i], z_a, pt, r);
             keep_point(w, i, omega[i]);
-            if (checked && ps == RS_OK) { /* nl_march factorised its tangent: an anchor */
+            if (repeated && p->n_prov == 0)
+                ; /* the last point again, and it was checked */
+            else if (checked && ps == RS_OK) { /* nl_march factorised its tangent: an anchor */
                 double mu = frozen_margin(w);
                 p->anchors++;
                 p->anchor_s = omega[i] * omega[i];

@@ -454,7 +454,10 @@ int rs_model_solve_nonlinear(const rs_model *m, const rs_spring *s, const rs_nl_
         if (u)
             for (int k = 0; k < m->n_dof; k++) u[k] = NAN;
     }
-    if (opt && opt->stats) opt->stats->iterations = w->iterations;
+    if (opt && opt->stats) {
+        opt->stats->iterations = w->iterations;
+        opt->stats->anchors = 0;
+    }
     free(r);
     nl_free(w);
     return st;
@@ -550,10 +553,13 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
         }
         st = failed;
     }
-    int iterations = 0;
+    int iterations = 0, anchors = 0;
     for (int t = 0; t < n_threads; t++)
-        if (ws && ws[t]) iterations += ws[t]->iterations;
-    if (opt && opt->stats) opt->stats->iterations = iterations;
+        if (ws && ws[t]) iterations += ws[t]->iterations, anchors += ws[t]->path.anchors;
+    if (opt && opt->stats) {
+        opt->stats->iterations = iterations;
+        opt->stats->anchors = anchors;
+    }
     for (int j = 0; od && j < n_offset; j++) {
         rs_diag_append(d, od[j]);
         rs_diag_free(od[j]);
