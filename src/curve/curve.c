@@ -118,13 +118,17 @@ int rs_curve_generate_opt(rs_model *m, const rs_spring *nonlinear, const rs_nl_o
         return RS_ERR_NOMEM;
     }
     progress_adapter pa = {progress, ctx, 0, c->n_length * ns};
+    /* the nonlinear lengths share one sweeper: its workers, and on the fast
+     * path each length's precompression continued from the last one's */
+    rs_nl_sweeper *sw = nonlinear ? rs_nl_sweeper_alloc(m, nonlinear, nl, np, d) : NULL;
+    if (nonlinear && !sw) st = RS_ERR_INPUT;
     for (int i = 0; st == RS_OK && i < c->n_length; i++) {
         /* theory 3: the precompression is a prescribed displacement; the
          * factorisation depends on omega only, the positions are right-hand sides */
         rs_model_set_precompression(m, m->free_length - c->length[i]);
         pa.offset = i * ns;
         if (nonlinear) {
-            st = rs_model_sweep_nonlinear_opt(m, nonlinear, nl, ns, c->speed, np, c->z_in, pts, d);
+            st = rs_nl_sweeper_run(sw, ns, c->speed, np, c->z_in, pts, d);
             if (progress) progress(ctx, (i + 1) * ns, c->n_length * ns);
         } else {
             st = rs_model_sweep(m, ns, c->speed, np, c->z_in, pts, progress ? adapt_progress : NULL, &pa, d);
@@ -158,6 +162,7 @@ int rs_curve_generate_opt(rs_model *m, const rs_spring *nonlinear, const rs_nl_o
                 }
             }
     }
+    rs_nl_sweeper_free(sw);
     rs_model_set_precompression(m, l_saved);
     free(pts);
     return st;

@@ -40,6 +40,8 @@ typedef struct nl_work {
     double *ut;       /* n_node x 3 translations [m] */
     double *rot;      /* n_node x 9 nodal rotation from the reference, minus I */
     double *fixcur;   /* n_fixed: value now imposed on each constrained dof [m, rad] */
+    double *fix0;     /* n_fixed: stage 1 moves the imposed values fix0 + lambda (fixed_u - fix0); 0 but in
+                       * a continued precompression */
     double *fint, *fext, *res, *du, *dfix, *xp, *rhs;
     double *rprev;    /* n_fixed: reactions of the previous iterate */
     double lref;      /* model size [m] */
@@ -60,6 +62,7 @@ typedef struct nl_work {
 /* nonlinear.c */
 nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, rs_diag *d);
 void nl_free(nl_work *w);
+void nl_reset(nl_work *w);                            /* the reference state */
 void nl_save(nl_work *w, int restore);                /* keep (0) or restore (1) the state for a step cut */
 int nl_assemble(nl_work *w, int tangent);             /* internal forces, and with tangent the tangent into kt */
 void nl_residual(nl_work *w, double omega, double z_a, double lambda, const double *f_dead);

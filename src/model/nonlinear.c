@@ -33,6 +33,7 @@ void nl_free(nl_work *w)
     free(w->ut);
     free(w->rot);
     free(w->fixcur);
+    free(w->fix0);
     free(w->fint);
     free(w->fext);
     free(w->res);
@@ -55,7 +56,7 @@ void nl_free(nl_work *w)
     free(w);
 }
 
-static void nl_reset(nl_work *w)
+void nl_reset(nl_work *w)
 {
     const rs_model *m = w->m;
     memset(w->ut, 0, (size_t)m->n_node * 3 * sizeof *w->ut);
@@ -167,7 +168,7 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
     size_t n = (size_t)m->n_dof;
     int pending = 0;
     for (int k = 0; k < m->n_fixed; k++) {
-        w->dfix[k] = lambda * m->fixed_u[k] - w->fixcur[k];
+        w->dfix[k] = w->fix0[k] + lambda * (m->fixed_u[k] - w->fix0[k]) - w->fixcur[k];
         if (w->dfix[k] != 0.0) pending = 1;
     }
     double first = -1.0, prev = HUGE_VAL;
@@ -246,6 +247,7 @@ nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *op
     w->s_ut = malloc(3 * nn * sizeof *w->s_ut);
     w->s_rot = malloc(9 * nn * sizeof *w->s_rot);
     w->fixcur = calloc(nf, sizeof *w->fixcur);
+    w->fix0 = calloc(nf, sizeof *w->fix0);
     w->s_fix = calloc(nf, sizeof *w->s_fix);
     w->dfix = calloc(nf, sizeof *w->dfix);
     w->rprev = calloc(nf, sizeof *w->rprev);
@@ -256,7 +258,7 @@ nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *op
     w->xp = malloc(n * sizeof *w->xp);
     w->rhs = malloc(n * sizeof *w->rhs);
     w->kt = rs_triplet_alloc(m->n_dof, (size_t)w->n_elem * 78 + 16);
-    if (!w->t0 || !w->kl || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->s_fix || !w->dfix || !w->rprev ||
+    if (!w->t0 || !w->kl || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->fix0 || !w->s_fix || !w->dfix || !w->rprev ||
         !w->fint || !w->fext || !w->res || !w->du || !w->xp || !w->rhs || !w->kt) {
         rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear solver (%d dofs)", m->n_dof);
         nl_free(w);
@@ -469,36 +471,127 @@ int rs_model_sweep_nonlinear(const rs_model *m, const rs_spring *s, int n_speed,
     return rs_model_sweep_nonlinear_opt(m, s, NULL, n_speed, omega, n_offset, z_a, out, d);
 }
 
-int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, int n_speed,
-                                 const double *omega, int n_offset, const double *z_a, rs_model_point *out,
-                                 rs_diag *d)
+/* ---- sweeps: one worker per thread, kept over runs (rs_nl_sweeper) ---------- */
+struct rs_nl_sweeper {
+    const rs_model *m;
+    rs_nl_options o;
+    int n_threads;
+    nl_work **ws;
+    rs_diag **td;            /* per worker: messages of its making */
+    double *pre_ut, *pre_rot, *pre_fix, *r;
+    int have_rest;           /* pre_* hold the last run's precompressed state at rest */
+};
+
+void rs_nl_sweeper_free(rs_nl_sweeper *sw)
 {
+    if (!sw) return;
+    for (int t = 0; sw->ws && t < sw->n_threads; t++) nl_free(sw->ws[t]);
+    for (int t = 0; sw->td && t < sw->n_threads; t++) rs_diag_free(sw->td[t]);
+    free(sw->ws);
+    free(sw->td);
+    free(sw->pre_ut);
+    free(sw->pre_rot);
+    free(sw->pre_fix);
+    free(sw->r);
+    free(sw);
+}
+
+rs_nl_sweeper *rs_nl_sweeper_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, int n_offset,
+                                   rs_diag *d)
+{
+    rs_nl_sweeper *sw = calloc(1, sizeof *sw);
+    if (!sw) {
+        rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
+        return NULL;
+    }
+    sw->m = m;
+    if (opt)
+        sw->o = *opt;
+    else
+        rs_nl_options_default(&sw->o);
+    int n_threads = sw->o.threads > 0 ? sw->o.threads : omp_get_max_threads();
+    if (n_threads > n_offset) n_threads = n_offset;
+    sw->n_threads = n_threads < 1 ? 1 : n_threads;
+    size_t nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
+    sw->ws = calloc((size_t)sw->n_threads, sizeof *sw->ws);
+    sw->td = calloc((size_t)sw->n_threads, sizeof *sw->td);
+    sw->pre_ut = malloc(nn * 3 * sizeof *sw->pre_ut);
+    sw->pre_rot = malloc(nn * 9 * sizeof *sw->pre_rot);
+    sw->pre_fix = malloc(nf * sizeof *sw->pre_fix);
+    sw->r = malloc(nf * (size_t)sw->n_threads * sizeof *sw->r);
+    int ok = sw->ws && sw->td && sw->pre_ut && sw->pre_rot && sw->pre_fix && sw->r;
+    for (int t = 0; ok && t < sw->n_threads; t++)
+        if (!(sw->td[t] = rs_diag_alloc())) ok = 0;
+    if (!ok) {
+        rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
+        rs_nl_sweeper_free(sw);
+        return NULL;
+    }
+    /* one worker (state, tangent, solver) per thread, each made by its own thread */
+#pragma omp parallel for num_threads(sw->n_threads) schedule(static, 1)
+    for (int t = 0; t < sw->n_threads; t++) sw->ws[t] = nl_alloc(m, s, &sw->o, sw->td[t]);
+    for (int t = 0; t < sw->n_threads; t++) {
+        rs_diag_append(d, sw->td[t]);
+        rs_diag_clear(sw->td[t]);
+        if (!sw->ws[t]) ok = 0;
+    }
+    if (!ok) {
+        rs_nl_sweeper_free(sw);
+        return NULL;
+    }
+    return sw;
+}
+
+/* Stage 1 on the first worker: the precompression m->fixed_u at rest (no
+ * load depends on z_a there).  The fast path continues it from the last
+ * run's rest state when there is one (a curve's next length), the prescribed
+ * values moving from those held to the new ones; from the reference state
+ * otherwise, or when that fails.  The state found is kept in pre_*. */
+static int sweeper_precompress(rs_nl_sweeper *sw)
+{
+    nl_work *w = sw->ws[0];
+    size_t nn = (size_t)sw->m->n_node, nf = (size_t)sw->m->n_fixed + 1;
+    int pre = RS_ERR_NUMERIC;
+    if (sw->have_rest && sw->o.predictor) {
+        memcpy(w->ut, sw->pre_ut, nn * 3 * sizeof *w->ut);
+        memcpy(w->rot, sw->pre_rot, nn * 9 * sizeof *w->rot);
+        memcpy(w->fixcur, sw->pre_fix, nf * sizeof *w->fixcur);
+        memcpy(w->fix0, sw->pre_fix, nf * sizeof *w->fix0);
+        int steps = w->opt.load_steps;
+        w->opt.load_steps = 1; /* a small change: one step first, cut if need be */
+        pre = nl_march(w, 1, 0.0, 1.0, 0.0, NULL, 1);
+        w->opt.load_steps = steps;
+        memset(w->fix0, 0, nf * sizeof *w->fix0);
+    }
+    if (pre != RS_OK && pre != RS_ERR_NOMEM) {
+        nl_reset(w);
+        pre = nl_march(w, 1, 0.0, 1.0, 0.0, NULL, 1);
+    }
+    sw->have_rest = pre == RS_OK;
+    if (pre == RS_OK) {
+        memcpy(sw->pre_ut, w->ut, nn * 3 * sizeof *sw->pre_ut);
+        memcpy(sw->pre_rot, w->rot, nn * 9 * sizeof *sw->pre_rot);
+        memcpy(sw->pre_fix, w->fixcur, nf * sizeof *sw->pre_fix);
+    }
+    return pre;
+}
+
+int rs_nl_sweeper_run(rs_nl_sweeper *sw, int n_speed, const double *omega, int n_offset, const double *z_a,
+                      rs_model_point *out, rs_diag *d)
+{
+    const rs_model *m = sw->m;
     for (int i = 0; i < n_speed; i++)
         if (!(omega[i] >= 0.0) || !isfinite(omega[i])) {
             rs_diag_error(d, NULL, 0, NULL, "nonlinear sweep: speeds must be finite and >= 0 (got %g rad/s)",
                           omega[i]);
             return RS_ERR_INPUT;
         }
-    rs_nl_options o;
-    if (opt)
-        o = *opt;
-    else
-        rs_nl_options_default(&o);
-    int n_threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-    if (n_threads > n_offset) n_threads = n_offset;
-    if (n_threads < 1) n_threads = 1;
-    nl_work **ws = calloc((size_t)n_threads, sizeof *ws);
     rs_diag **od = calloc((size_t)n_offset + 1, sizeof *od); /* per offset: messages in offset order */
-    rs_diag **td = calloc((size_t)n_threads, sizeof *td);     /* per worker: messages of its making */
     int *order = malloc(((size_t)n_speed + 1) * sizeof *order);
     size_t nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
-    double *pre_ut = malloc(nn * 3 * sizeof *pre_ut), *pre_rot = malloc(nn * 9 * sizeof *pre_rot);
-    double *pre_fix = malloc(nf * sizeof *pre_fix), *r = malloc(nf * (size_t)n_threads * sizeof *r);
-    int st = ws && od && td && order && pre_ut && pre_rot && pre_fix && r ? RS_OK : RS_ERR_NOMEM;
+    int st = od && order ? RS_OK : RS_ERR_NOMEM;
     for (int j = 0; st == RS_OK && j < n_offset; j++)
         if (!(od[j] = rs_diag_alloc())) st = RS_ERR_NOMEM;
-    for (int t = 0; st == RS_OK && t < n_threads; t++)
-        if (!(td[t] = rs_diag_alloc())) st = RS_ERR_NOMEM;
     if (st != RS_OK) rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear sweep");
     /* speeds in increasing order (insertion sort of the indices: sweeps are
      * short), each continued from the previous one */
@@ -507,45 +600,36 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
         for (; q > 0 && omega[order[q - 1]] > omega[i]; q--) order[q] = order[q - 1];
         order[q] = i;
     }
-    /* one worker (state, tangent, solver) per thread, each made by its own
-     * thread; the first then does stage 1, once: the precompression (no load
-     * depends on z_a at rest), while the others are still being made */
+    int iterations = 0, anchors = 0;
+    for (int t = 0; t < sw->n_threads; t++) iterations -= sw->ws[t]->iterations, anchors -= sw->ws[t]->path.anchors;
     int pre = st;
     if (st == RS_OK) {
-#pragma omp parallel for num_threads(n_threads) schedule(static, 1)
-        for (int t = 0; t < n_threads; t++) {
-            ws[t] = nl_alloc(m, s, &o, td[t]);
-            if (t == 0 && ws[0]) pre = nl_march(ws[0], 1, 0.0, 1.0, 0.0, NULL, 1);
-        }
-        for (int t = 0; t < n_threads; t++) {
-            rs_diag_append(d, td[t]);
-            if (!ws[t]) st = pre = RS_ERR_INPUT;
-        }
+        sw->ws[0]->d = sw->td[0];
+        rs_solver_set_diag(sw->ws[0]->solver, sw->td[0]);
+        pre = sweeper_precompress(sw);
+        rs_diag_append(d, sw->td[0]);
+        rs_diag_clear(sw->td[0]);
     }
     if (pre == RS_ERR_NOMEM) st = pre;
-    if (st == RS_OK && pre == RS_OK) {
-        memcpy(pre_ut, ws[0]->ut, nn * 3 * sizeof *pre_ut);
-        memcpy(pre_rot, ws[0]->rot, nn * 9 * sizeof *pre_rot);
-        memcpy(pre_fix, ws[0]->fixcur, nf * sizeof *pre_fix);
-    } else if (st == RS_OK)
+    if (st == RS_OK && pre != RS_OK)
         rs_diag_warning(d, NULL, 0, NULL, "nonlinear solution: the precompression itself %s",
                         pre == RS_CRITICAL ? "makes the spring unstable (buckling)" : "did not converge");
     /* the offsets are independent from the precompressed state: threads
      * over them, each offset's work the same whichever thread does it */
     int failed = RS_OK;
     if (st == RS_OK) {
-#pragma omp parallel for num_threads(n_threads) schedule(dynamic, 1)
+#pragma omp parallel for num_threads(sw->n_threads) schedule(dynamic, 1)
         for (int j = 0; j < n_offset; j++) {
-            nl_work *w = ws[omp_get_thread_num()];
+            nl_work *w = sw->ws[omp_get_thread_num()];
             w->d = od[j];
             rs_solver_set_diag(w->solver, od[j]);
             if (pre == RS_OK) {
-                memcpy(w->ut, pre_ut, nn * 3 * sizeof *pre_ut);
-                memcpy(w->rot, pre_rot, nn * 9 * sizeof *pre_rot);
-                memcpy(w->fixcur, pre_fix, nf * sizeof *pre_fix);
+                memcpy(w->ut, sw->pre_ut, nn * 3 * sizeof *sw->pre_ut);
+                memcpy(w->rot, sw->pre_rot, nn * 9 * sizeof *sw->pre_rot);
+                memcpy(w->fixcur, sw->pre_fix, nf * sizeof *sw->pre_fix);
             }
             int sj = nl_path_follow(w, pre, n_speed, order, omega, z_a[j], out + j, n_offset,
-                                     r + nf * (size_t)omp_get_thread_num());
+                                    sw->r + nf * (size_t)omp_get_thread_num());
             if (sj != RS_OK) {
 #pragma omp critical(rs_nl_sweep_failed)
                 failed = sj;
@@ -553,27 +637,28 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
         }
         st = failed;
     }
-    int iterations = 0, anchors = 0;
-    for (int t = 0; t < n_threads; t++)
-        if (ws && ws[t]) iterations += ws[t]->iterations, anchors += ws[t]->path.anchors;
-    if (opt && opt->stats) {
-        opt->stats->iterations = iterations;
-        opt->stats->anchors = anchors;
+    for (int t = 0; t < sw->n_threads; t++) iterations += sw->ws[t]->iterations, anchors += sw->ws[t]->path.anchors;
+    if (sw->o.stats) {
+        sw->o.stats->iterations = iterations;
+        sw->o.stats->anchors = anchors;
     }
     for (int j = 0; od && j < n_offset; j++) {
         rs_diag_append(d, od[j]);
         rs_diag_free(od[j]);
     }
-    for (int t = 0; ws && t < n_threads; t++) nl_free(ws[t]);
-    for (int t = 0; td && t < n_threads; t++) rs_diag_free(td[t]);
-    free(ws);
     free(od);
-    free(td);
     free(order);
-    free(r);
-    free(pre_ut);
-    free(pre_rot);
-    free(pre_fix);
+    return st;
+}
+
+int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, int n_speed,
+                                 const double *omega, int n_offset, const double *z_a, rs_model_point *out,
+                                 rs_diag *d)
+{
+    rs_nl_sweeper *sw = rs_nl_sweeper_alloc(m, s, opt, n_offset, d);
+    if (!sw) return RS_ERR_INPUT;
+    int st = rs_nl_sweeper_run(sw, n_speed, omega, n_offset, z_a, out, d);
+    rs_nl_sweeper_free(sw);
     return st;
 }
 

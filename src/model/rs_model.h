@@ -237,6 +237,20 @@ int rs_model_sweep_nonlinear_opt(const rs_model *m, const rs_spring *s, const rs
                                  const double *omega, int n_offset, const double *z_a, rs_model_point *out,
                                  rs_diag *d);
 
+/* The same sweep kept over several runs (a curve's lengths): the workers,
+ * their symbolic analyses and, on the fast path, the precompressed state
+ * at rest, from which the next run's precompression (m->fixed_u, changed by
+ * the caller in between, e.g. rs_model_set_precompression) is continued.
+ * n_offset: the most offsets a run will have (it sets the threads).  Each
+ * run is rs_model_sweep_nonlinear_opt's sweep of the model as it is then.
+ * alloc: NULL + message on failure; run: RS_OK or a failure. */
+typedef struct rs_nl_sweeper rs_nl_sweeper;
+rs_nl_sweeper *rs_nl_sweeper_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *opt, int n_offset,
+                                   rs_diag *d);
+int rs_nl_sweeper_run(rs_nl_sweeper *sw, int n_speed, const double *omega, int n_offset, const double *z_a,
+                      rs_model_point *out, rs_diag *d);
+void rs_nl_sweeper_free(rs_nl_sweeper *sw); /* accepts NULL */
+
 /* The tangent stiffness K_T at the nonlinear equilibria of one offset z_a
  * [m] along ascending speeds omega [rad/s] (docs/modes.md): the
  * precompression, then each speed continued from the last, as
