@@ -82,10 +82,11 @@ static void rot_exp_dev(const double th[3], double r[9])
         sa = sin(a) / a;
         ca = (1.0 - cos(a)) / a2;
     }
-    double s[9], s2[9];
-    skew3(th, s);
-    mul3(s, s, s2);
-    for (int i = 0; i < 9; i++) r[i] = sa * s[i] + ca * s2[i];
+    /* sa S + ca S^2, S^2 = theta theta^T - a^2 I written out */
+    double x = th[0], y = th[1], z = th[2], xy = ca * x * y, xz = ca * x * z, yz = ca * y * z;
+    r[0] = -ca * (y * y + z * z), r[1] = xy - sa * z, r[2] = xz + sa * y;
+    r[3] = xy + sa * z, r[4] = -ca * (x * x + z * z), r[5] = yz - sa * x;
+    r[6] = xz - sa * y, r[7] = yz + sa * x, r[8] = -ca * (x * x + y * y);
 }
 
 /* The coefficients of Ts^-1(theta) = c1 I + c2 theta theta^T - S(theta)/2
