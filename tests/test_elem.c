@@ -358,6 +358,68 @@ START_TEST(test_spin_softening) {
 }
 END_TEST
 
+/* ---- nodal rotations kept as E = R - I (rs_rotation_spin_update, rs_rotation_vector; N2) ---- */
+
+/* R - I of the rotation theta in closed form, free of cancellation:
+ * sin a S(n) + 2 sin^2(a/2) (n n^T - I), a = |theta|, n = theta/a. */
+static void rotation_dev_closed_form(const double th[3], double e[9]) {
+    double a = sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]), n[3], sh = sin(0.5 * a);
+    for (int i = 0; i < 3; i++)
+        n[i] = th[i] / a;
+    double s[9] = {0.0, -n[2], n[1], n[2], 0.0, -n[0], -n[1], n[0], 0.0};
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            e[3 * i + j] = sin(a) * s[3 * i + j] + 2.0 * sh * sh * (n[i] * n[j] - (i == j ? 1.0 : 0.0));
+}
+
+/* Angles across both series boundaries (exp below 1e-4 rad, log below
+ * sin a = 0.05) and beyond pi/2 (log by atan2 with cos a < 0). */
+static const double ANGLES[] = {1e-12, 1e-7, 0.99e-4, 1.01e-4, 0.02, 0.04998, 0.05002, 0.3, 1.5, 2.0, 3.0};
+static const double AXES[2][3] = {{0.48, -0.6, 0.64}, {-0.1, 0.2, 0.97467943448089633}};
+
+START_TEST(test_rotation_exp_log) {
+    for (size_t k = 0; k < sizeof ANGLES / sizeof ANGLES[0]; k++)
+        for (int ax = 0; ax < 2; ax++) {
+            double th[3], e[9] = {0}, ref[9], back[3];
+            double n = sqrt(AXES[ax][0] * AXES[ax][0] + AXES[ax][1] * AXES[ax][1] + AXES[ax][2] * AXES[ax][2]);
+            for (int i = 0; i < 3; i++)
+                th[i] = ANGLES[k] * AXES[ax][i] / n;
+            rotation_dev_closed_form(th, ref);
+            rs_rotation_spin_update(th, e); /* from the reference: E = exp(S(theta)) - I */
+            double de = 0.0;
+            for (int c = 0; c < 9; c++)
+                de = fmax(de, fabs(e[c] - ref[c]));
+            ck_assert_msg(de <= 1e-15 * max_abs(ref, 9), "exp, a = %g: |dE| = %g of |E|", ANGLES[k],
+                          de / max_abs(ref, 9));
+            rs_rotation_vector(ref, back); /* relative precision down to 1e-12 rad */
+            double dt = 0.0;
+            for (int i = 0; i < 3; i++)
+                dt = fmax(dt, fabs(back[i] - th[i]));
+            ck_assert_msg(dt <= 1e-15 * ANGLES[k], "log, a = %g: |dtheta| = %g of a", ANGLES[k], dt / ANGLES[k]);
+        }
+}
+END_TEST
+
+/* A spin on a rotated node: E <- exp(S(w)) (I + E) - I, against the
+ * product of the two closed forms. */
+START_TEST(test_rotation_spin_composes) {
+    const double th0[3] = {0.3, -0.5, 0.2}, w[3] = {-0.02, 0.01, 0.035};
+    double e[9], e0[9], ew[9], ref[9];
+    rotation_dev_closed_form(th0, e0);
+    rotation_dev_closed_form(w, ew);
+    memcpy(e, e0, sizeof e);
+    rs_rotation_spin_update(w, e);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) { /* (I + Ew)(I + E0) - I */
+            ref[3 * i + j] = ew[3 * i + j] + e0[3 * i + j];
+            for (int c = 0; c < 3; c++)
+                ref[3 * i + j] += ew[3 * i + c] * e0[3 * c + j];
+        }
+    for (int c = 0; c < 9; c++)
+        ck_assert_msg(fabs(e[c] - ref[c]) <= 1e-15 * max_abs(ref, 9), "entry %d: %g", c, e[c] - ref[c]);
+}
+END_TEST
+
 static Suite *elem_suite(void) {
     Suite *s = suite_create("elem");
     TCase *tc = tcase_create("frame");
@@ -372,6 +434,10 @@ static Suite *elem_suite(void) {
     tc = tcase_create("mass");
     tcase_add_test(tc, test_mass_rigid_body);
     tcase_add_test(tc, test_spin_softening);
+    suite_add_tcase(s, tc);
+    tc = tcase_create("rotation");
+    tcase_add_test(tc, test_rotation_exp_log);
+    tcase_add_test(tc, test_rotation_spin_composes);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -71,7 +71,9 @@ static void rot_log_dev(const double dev[9], double th[3])
     rot_log_axial(v, 1.0 + 0.5 * (dev[0] + dev[4] + dev[8]), th);
 }
 
-/* exp(S(theta)) - I by Rodrigues' formula (N2), series below 1e-4 rad. */
+/* exp(S(theta)) - I by Rodrigues' formula (N2), series below 1e-4 rad;
+ * above, (1 - cos a)/a^2 as 2 sin^2(a/2)/a^2, which has no cancellation
+ * (1 - cos a lost up to 1e-8 of its digits just above 1e-4 rad). */
 static void rot_exp_dev(const double th[3], double r[9])
 {
     double a2 = dot3(th, th), a = sqrt(a2), sa, ca;
@@ -79,8 +81,9 @@ static void rot_exp_dev(const double th[3], double r[9])
         sa = 1.0 - a2 / 6.0 + a2 * a2 / 120.0;  /* sin a / a */
         ca = 0.5 - a2 / 24.0 + a2 * a2 / 720.0; /* (1 - cos a) / a^2 */
     } else {
-        sa = sin(a) / a;
-        ca = (1.0 - cos(a)) / a2;
+        double sh = sin(0.5 * a), ch = cos(0.5 * a);
+        sa = 2.0 * sh * ch / a;
+        ca = 2.0 * sh * sh / a2;
     }
     /* sa S + ca S^2, S^2 = theta theta^T - a^2 I written out */
     double x = th[0], y = th[1], z = th[2], xy = ca * x * y, xz = ca * x * z, yz = ca * y * z;
