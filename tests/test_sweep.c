@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rs_curve.h"
 #include "rs_geom.h"
 #include "rs_model.h"
 #include "rs_test.h"
@@ -218,39 +219,82 @@ static double force_diff(const rs_model_point *a, const rs_model_point *b)
     return diff / scale;
 }
 
-/* The fast nonlinear sweep (tangent predictor, modified Newton) against the
- * point-by-point continuation and against independent one-point solves:
- * the same equilibria to the Newton tolerance (residual 1e-10, reactions
- * settled to 1e-8 of the load scale); 1 and 2 threads bit for bit. */
-START_TEST(nonlinear_fast_equals_point_by_point)
+/* The nonlinear sweep of m, ns speeds (0 .. top_rpm, uniform in omega) x
+ * no offsets, by the fast path on 1 and 2 threads (bit for bit the same)
+ * and point by point: the same statuses everywhere (failed dofs too), the
+ * seat forces to tol; returns the largest difference, fast (the fast path's
+ * statistics) and n_bad (points not RS_OK). */
+static double compare_nonlinear(const char *name, const rs_model *m, const rs_spring *s, int ns, double top_rpm,
+                                int no, const double *z_a, double tol, rs_nl_stats *fast, int *n_bad)
 {
-    rs_spring s = rs_test_inner_spring();
-    rs_model *m = helix_model(&s, 24, NULL);
     rs_diag *d = rs_diag_alloc();
-    enum { NS = 12, NO = 3 };
-    double omega[NS], z_a[NO] = {-17e-3, 0.0, 10e-3};
-    for (int i = 0; i < NS; i++) omega[i] = 6000.0 * RS_RPM * i / (NS - 1);
-    rs_model_point fast[NS * NO], fast2[NS * NO], slow[NS * NO];
+    double *omega = malloc((size_t)ns * sizeof *omega);
+    size_t np = (size_t)ns * (size_t)no;
+    rs_model_point *pf = malloc(np * sizeof *pf), *pf2 = malloc(np * sizeof *pf2), *ps = malloc(np * sizeof *ps);
+    ck_assert(omega && pf && pf2 && ps);
+    for (int i = 0; i < ns; i++) omega[i] = top_rpm * RS_RPM * i / (ns - 1);
     rs_nl_options o;
     rs_nl_options_default(&o);
-    rs_nl_stats st_fast, st_slow;
+    rs_nl_stats slow;
     o.threads = 1;
-    o.stats = &st_fast;
-    ck_assert_int_eq(rs_model_sweep_nonlinear_opt(m, &s, &o, NS, omega, NO, z_a, fast, d), RS_OK);
+    o.stats = fast;
+    ck_assert_int_eq(rs_model_sweep_nonlinear_opt(m, s, &o, ns, omega, no, z_a, pf, d), RS_OK);
     o.threads = 2;
-    ck_assert_int_eq(rs_model_sweep_nonlinear_opt(m, &s, &o, NS, omega, NO, z_a, fast2, d), RS_OK);
-    ck_assert_int_eq(memcmp(fast, fast2, sizeof fast), 0);
+    o.stats = NULL;
+    ck_assert_int_eq(rs_model_sweep_nonlinear_opt(m, s, &o, ns, omega, no, z_a, pf2, d), RS_OK);
+    ck_assert_int_eq(memcmp(pf, pf2, np * sizeof *pf), 0);
     o.predictor = 0;
     o.threads = 1;
-    o.stats = &st_slow;
-    ck_assert_int_eq(rs_model_sweep_nonlinear_opt(m, &s, &o, NS, omega, NO, z_a, slow, d), RS_OK);
+    o.stats = &slow;
+    ck_assert_int_eq(rs_model_sweep_nonlinear_opt(m, s, &o, ns, omega, no, z_a, ps, d), RS_OK);
     double worst = 0.0;
-    for (int p = 0; p < NS * NO; p++) worst = fmax(worst, force_diff(&fast[p], &slow[p]));
-    printf("nonlinear sweep %d x %d: fast %d, point-by-point %d Newton iterations; max difference %.2e\n", NS, NO,
-           st_fast.iterations, st_slow.iterations, worst);
-    ck_assert(worst <= 1e-8);
+    *n_bad = 0;
+    for (size_t p = 0; p < np; p++) {
+        ck_assert_int_eq(pf[p].failed_dof, ps[p].failed_dof);
+        worst = fmax(worst, force_diff(&pf[p], &ps[p]));
+        if (ps[p].status != RS_OK) (*n_bad)++;
+    }
+    printf("nonlinear sweep, %s: %d x %d to %.0f rpm: fast %d iterations, %d factorisations; "
+           "point by point %d iterations, %d factorisations; %d points not OK; max difference %.2e\n",
+           name, ns, no, top_rpm, fast->iterations, fast->factorisations, slow.iterations, slow.factorisations,
+           *n_bad, worst);
+    ck_assert_int_ge(slow.factorisations, (int)np - *n_bad); /* a factorisation at every point at least */
+    ck_assert(worst <= tol);
+    ck_assert_int_eq(d->n_errors, 0);
+    free(omega);
+    free(pf);
+    free(pf2);
+    free(ps);
+    rs_diag_free(d);
+    return worst;
+}
+
+/* The fast nonlinear sweep (extrapolated predictor, modified Newton, the
+ * stability checked at anchors: docs/nonlinear.md 3) against the
+ * point-by-point continuation and against independent one-point solves:
+ * the same equilibria to the Newton tolerance (residual 1e-10, reactions
+ * settled to 1e-8 of the load scale), far fewer tangents factorised. */
+START_TEST(nonlinear_fast_equals_point_by_point)
+{
+    rs_spring s = rs_test_inner_spring(), outer = rs_test_outer_spring();
+    rs_model *m = helix_model(&s, 24, NULL), *mo = helix_model(&outer, RS_MESH_PER_COIL_DEFAULT, NULL);
+    enum { NS = 40, NO = 3 };
+    double z_a[NO] = {-17e-3, 0.0, 10e-3}, zo[NO] = {-30e-3, -10e-3, 5e-3};
+    rs_nl_stats st;
+    int n_bad;
+    compare_nonlinear("inner, 24 per coil", m, &s, NS, 6000.0, NO, z_a, 1e-8, &st, &n_bad);
+    ck_assert_int_eq(n_bad, 0);
+    ck_assert_int_le(st.factorisations, NS * NO / 2); /* far fewer than points (precompression included) */
+    compare_nonlinear("outer", mo, &outer, NS, 6000.0, NO, zo, 1e-8, &st, &n_bad);
+    ck_assert_int_eq(n_bad, 0);
+    ck_assert_int_le(st.factorisations, NS * NO / 2);
     /* independent solves, 0 -> omega in one continuation each */
-    const int pick[4][2] = {{1, 0}, {5, 1}, {8, 2}, {11, 1}};
+    rs_diag *d = rs_diag_alloc();
+    double omega[NS];
+    for (int i = 0; i < NS; i++) omega[i] = 6000.0 * RS_RPM * i / (NS - 1);
+    rs_model_point fast[NS * NO];
+    ck_assert_int_eq(rs_model_sweep_nonlinear(m, &s, NS, omega, NO, z_a, fast, d), RS_OK);
+    const int pick[4][2] = {{1, 0}, {17, 1}, {30, 2}, {39, 1}};
     for (int q = 0; q < 4; q++) {
         int i = pick[q][0], j = pick[q][1];
         rs_model_point pt;
@@ -260,6 +304,73 @@ START_TEST(nonlinear_fast_equals_point_by_point)
         ck_assert(diff <= 1e-8);
     }
     ck_assert_int_eq(d->n_errors, 0);
+    rs_diag_free(d);
+    rs_model_free(m);
+    rs_model_free(mo);
+}
+END_TEST
+
+/* Springs driven to where the turns run into each other (no contact is
+ * modelled) and through strongly nonlinear equilibria: a short spring of 4
+ * coils at 10 mm pitch to 100,000 rpm, and a slender one (8 coils at 16 mm
+ * pitch, 15 % precompressed, near its buckling length) to 80,000 rpm.  The
+ * fast path leaves such steps to the careful path (predictor far off,
+ * residual growing) and checks the stability of the points it inferred
+ * before an offset ends: statuses (RS_ERR_PHYSICS included) the same as
+ * point by point, forces to 1e-8. */
+START_TEST(nonlinear_fast_equals_point_by_point_at_limits)
+{
+    struct { double n_active, pitch, top_rpm; } cases[2] = {{4, 10e-3, 100000}, {8, 16e-3, 80000}};
+    double z_a[4] = {-17e-3, -5e-3, 0.0, 10e-3};
+    for (int k = 0; k < 2; k++) {
+        rs_spring s = rs_test_inner_spring();
+        s.n_active = cases[k].n_active;
+        s.free_length = 3.0 * s.wire_d + s.n_active * cases[k].pitch;
+        s.installed_length = 0.85 * s.free_length;
+        rs_spring_derive(&s);
+        rs_model *m = helix_model(&s, 24, NULL);
+        rs_nl_stats st;
+        int n_bad;
+        char name[64];
+        snprintf(name, sizeof name, "%g coils at %g mm pitch", s.n_active, cases[k].pitch * 1e3);
+        compare_nonlinear(name, m, &s, 40, cases[k].top_rpm, 4, z_a, 1e-8, &st, &n_bad);
+        ck_assert_int_gt(n_bad, 0); /* the limits are reached */
+        ck_assert_int_lt(n_bad, 4 * 40);
+        rs_model_free(m);
+    }
+}
+END_TEST
+
+/* A curve's lengths share one sweeper; the fast path continues each
+ * precompression from the last length's rest state: the same table as
+ * point by point (each length precompressed from the free spring). */
+START_TEST(curve_fast_equals_point_by_point)
+{
+    rs_spring s = rs_test_inner_spring();
+    rs_model *m = helix_model(&s, 24, NULL);
+    rs_diag *d = rs_diag_alloc();
+    rs_curve *c[2];
+    for (int pass = 0; pass < 2; pass++) {
+        c[pass] = rs_curve_alloc(4, 6, 3);
+        ck_assert_ptr_nonnull(c[pass]);
+        for (int i = 0; i < 4; i++) c[pass]->length[i] = s.installed_length - 6e-3 + 2e-3 * i;
+        for (int j = 0; j < 6; j++) c[pass]->speed[j] = 6000.0 * RS_RPM * sqrt(j / 5.0);
+        for (int k = 0; k < 3; k++) c[pass]->z_in[k] = -20e-3 + 10e-3 * k;
+        rs_nl_options o;
+        rs_nl_options_default(&o);
+        o.predictor = pass == 0;
+        ck_assert_int_eq(rs_curve_generate_opt(m, &s, &o, c[pass], NULL, NULL, d), RS_OK);
+    }
+    double worst = 0.0;
+    for (size_t p = 0; p < 4 * 6 * 3; p++) {
+        double scale = fabs(c[1]->c_in[p]) + fabs(c[1]->c_out[p]);
+        worst = fmax(worst, fmax(fabs(c[0]->c_in[p] - c[1]->c_in[p]), fabs(c[0]->c_out[p] - c[1]->c_out[p])) / scale);
+    }
+    printf("curve 4 x 6 x 3, fast path - point by point: max %.2e\n", worst);
+    ck_assert(worst <= 1e-8);
+    ck_assert(m->installed_length == s.installed_length); /* the model's precompression restored */
+    rs_curve_free(c[0]);
+    rs_curve_free(c[1]);
     rs_model_free(m);
     rs_diag_free(d);
 }
@@ -334,6 +445,8 @@ int main(void)
     tcase_add_test(tc, krylov_fallback_to_direct);
     tcase_add_test(tc, krylov_against_refined);
     tcase_add_test(tc, nonlinear_fast_equals_point_by_point);
+    tcase_add_test(tc, nonlinear_fast_equals_point_by_point_at_limits);
+    tcase_add_test(tc, curve_fast_equals_point_by_point);
     tcase_add_test(tc, threads_byte_identical);
     tcase_add_test(tc, case_selects_direct_sweep);
     suite_add_tcase(s, tc);

@@ -20,7 +20,6 @@ typedef struct nl_path {
     int n_prov;                  /* the newest n_prov kept points are stable by inference, not yet by a factor */
     double anchor_s, anchor_mu;  /* the anchor's s, and how far in s its frozen tangent is from singular */
     int anchor_every;            /* points between anchors at most, now */
-    int anchors;                 /* tangents factorised at converged points, for the statistics */
     char *fixed_spin;            /* n_node: 1 where a rotation dof is constrained */
     int margin_started;          /* eig_y holds the offset's last margin vector */
     double *eig_y, *eig_x, *eig_g; /* n_dof each: the margin's power iteration */
@@ -52,6 +51,7 @@ typedef struct nl_work {
     int kt_laid;      /* kt's rows and columns are those of every tangent assembly */
     rs_solver *solver;
     int iterations;   /* total Newton iterations */
+    int factorisations; /* total tangent factorisations */
     /* last residual evaluation */
     double res_force, res_moment, fref;
     /* saved state for step cuts */

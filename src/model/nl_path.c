@@ -10,7 +10,7 @@
 
 /* docs/nonlinear.md 3 explains the fast path; the constants are its. */
 #define NL_PREDICTOR_POINTS 5 /* the predictor's polynomial in s runs through the newest 5 points (quartic) */
-#define NL_PREDICTOR_FAR 1e-3 /* predictor residual (relative) beyond which the step takes the careful path */
+#define NL_PREDICTOR_FAR 1e-1 /* predictor residual (relative) beyond which the step takes the careful path */
 #define NL_NEAR 100.0         /* a residual within 100 rtol is near: slow contraction there keeps the old tangent */
 #define NL_NEAR_ITER 4        /* ... for up to 4 iterations */
 #define NL_MARGIN_USE 0.5     /* an anchor covers s up to anchor_s + 0.5 anchor_mu */
@@ -152,7 +152,9 @@ static int factor_here(nl_work *w, double omega)
     int st = nl_assemble(w, 1);
     if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
     st = rs_solver_set_stiffness(w->solver, w->kt);
-    return st == RS_OK ? rs_solver_factorize(w->solver, omega) : st;
+    if (st != RS_OK) return st;
+    w->factorisations++;
+    return rs_solver_factorize(w->solver, omega);
 }
 
 /* How far in s = omega^2 the factorised (positive definite) tangent
@@ -204,7 +206,6 @@ static int anchor_here(nl_work *w, double omega, int first)
 {
     nl_path *p = &w->path;
     int st = factor_here(w, omega);
-    p->anchors++;
     if (st != RS_OK) return st;
     double s = omega * omega, mu = frozen_margin(w);
     if (!first) {
@@ -269,7 +270,9 @@ static int same_point(nl_work *w, double omega, double z_a)
  * the tangent predictor (K_T - s0 G) du/ds = G (x0 + u) on the factorisation
  * held), then Newton iterations on the factorisation held (modified Newton)
  * while the residual falls at least 3x per iteration or is within NL_NEAR
- * rtol, a new tangent otherwise (*refreshed set).  Same convergence test as nl_newton (rtol,
+ * rtol, a new tangent otherwise (*refreshed 1; 2 when that iterate was
+ * within NL_NEAR rtol: its tangent's definiteness is then the converged
+ * point's, which is within round-off of it).  Same convergence test as nl_newton (rtol,
  * reaction change; the round-off stall accepted only after a full Newton
  * step).  No stability check here: the caller's anchors do it.  RS_OK,
  * RS_CRITICAL (a new tangent on the way was not positive definite: that
@@ -318,10 +321,12 @@ static int step_fast(nl_work *w, double omega0, double omega1, double z_a, int *
         double rho = it >= 2 ? dr / dr_prev : 0.5, left = rho < 1.0 ? dr * fmax(1.0, rho / (1.0 - rho)) : HUGE_VAL;
         if (small && it > 0 && left <= w->opt.reaction_rtol) return RS_OK;
         /* far from the path (the predictor's residual above NL_PREDICTOR_FAR),
-         * or diverging: this step is left to the careful path, which may find
+         * or diverging (the residual growing, not near the tolerance where
+         * round-off moves it): this step is left to the careful path, which may find
          * the equilibrium of the point-by-point path where Newton from here
          * could reach another (post-buckling springs have several) */
-        if ((it == 0 && worst > NL_PREDICTOR_FAR) || (it > 0 && worst > prev) || it >= w->opt.max_iter)
+        if ((it == 0 && worst > NL_PREDICTOR_FAR) || (it > 0 && worst > prev && worst > NL_NEAR * w->opt.rtol) ||
+            it >= w->opt.max_iter)
             return RS_ERR_NUMERIC;
         fresh = 0;
         /* slow: a new tangent (full Newton); near the tolerance more
@@ -329,7 +334,7 @@ static int step_fast(nl_work *w, double omega0, double omega1, double z_a, int *
         if (it > 0 && !(worst <= 0.3 * prev) && (worst > NL_NEAR * w->opt.rtol || it >= NL_NEAR_ITER)) {
             st = factor_here(w, omega1);
             if (st != RS_OK) return st;
-            *refreshed = 1;
+            *refreshed = worst <= NL_NEAR * w->opt.rtol ? 2 : 1;
             fresh = 1;
         }
         prev = worst;
@@ -406,9 +411,8 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
             keep_point(w, i, omega[i]);
             if (repeated && p->n_prov == 0)
                 ; /* the last point again, and it was checked */
-            else if (checked && ps == RS_OK) { /* nl_march factorised its tangent: an anchor */
+            else if ((checked || refreshed == 2) && ps == RS_OK) { /* its tangent is factorised: an anchor */
                 double mu = frozen_margin(w);
-                p->anchors++;
                 p->anchor_s = omega[i] * omega[i];
                 p->anchor_mu = mu;
                 p->n_prov = 0;
@@ -418,7 +422,7 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
         }
         /* settle the inferred points: at an anchor's turn, or before the offset ends */
         int ends = ps != RS_OK || q == n_speed - 1;
-        if (p->n_prov > 0 && (ends || refreshed || p->n_prov >= p->anchor_every || p->n_prov == NL_KEEP ||
+        if (p->n_prov > 0 && (ends || refreshed == 1 || p->n_prov >= p->anchor_every || p->n_prov == NL_KEEP ||
                               omega[i] * omega[i] - p->anchor_s >= NL_MARGIN_USE * p->anchor_mu)) {
             int failed_dof = -1, k = settle(w, &failed_dof);
             if (k < 0) {

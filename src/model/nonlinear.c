@@ -200,13 +200,14 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
             st = rs_solver_set_stiffness(w->solver, w->kt);
             if (st != RS_OK) return st;
             st = rs_solver_factorize(w->solver, omega);
+            w->factorisations++;
             return st == RS_CRITICAL ? NL_UNSTABLE : st;
         }
         if (it <= 1) first = fmax(first, worst); /* it = 0 may precede the prescribed increments */
         if (it >= w->opt.max_iter || (it >= 3 && worst > 1e3 * first)) return RS_ERR_NUMERIC;
         /* K_T - omega^2 G (N11) on the analysed pattern */
         st = rs_solver_set_stiffness(w->solver, w->kt);
-        if (st == RS_OK) st = rs_solver_factorize(w->solver, omega);
+        if (st == RS_OK) st = rs_solver_factorize(w->solver, omega), w->factorisations++;
         if (st != RS_OK) return st;
         for (size_t k = 0; k < n; k++) w->rhs[k] = -w->res[k];
         st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
@@ -458,7 +459,7 @@ int rs_model_solve_nonlinear(const rs_model *m, const rs_spring *s, const rs_nl_
     }
     if (opt && opt->stats) {
         opt->stats->iterations = w->iterations;
-        opt->stats->anchors = 0;
+        opt->stats->factorisations = w->factorisations;
     }
     free(r);
     nl_free(w);
@@ -600,8 +601,8 @@ int rs_nl_sweeper_run(rs_nl_sweeper *sw, int n_speed, const double *omega, int n
         for (; q > 0 && omega[order[q - 1]] > omega[i]; q--) order[q] = order[q - 1];
         order[q] = i;
     }
-    int iterations = 0, anchors = 0;
-    for (int t = 0; t < sw->n_threads; t++) iterations -= sw->ws[t]->iterations, anchors -= sw->ws[t]->path.anchors;
+    int iterations = 0, factorisations = 0;
+    for (int t = 0; t < sw->n_threads; t++) iterations -= sw->ws[t]->iterations, factorisations -= sw->ws[t]->factorisations;
     int pre = st;
     if (st == RS_OK) {
         sw->ws[0]->d = sw->td[0];
@@ -637,10 +638,10 @@ int rs_nl_sweeper_run(rs_nl_sweeper *sw, int n_speed, const double *omega, int n
         }
         st = failed;
     }
-    for (int t = 0; t < sw->n_threads; t++) iterations += sw->ws[t]->iterations, anchors += sw->ws[t]->path.anchors;
+    for (int t = 0; t < sw->n_threads; t++) iterations += sw->ws[t]->iterations, factorisations += sw->ws[t]->factorisations;
     if (sw->o.stats) {
         sw->o.stats->iterations = iterations;
-        sw->o.stats->anchors = anchors;
+        sw->o.stats->factorisations = factorisations;
     }
     for (int j = 0; od && j < n_offset; j++) {
         rs_diag_append(d, od[j]);

@@ -188,7 +188,7 @@ typedef void (*rs_nl_monitor_fn)(void *ctx, int stage, double load, int iter, do
                                  double res_moment);
 typedef struct rs_nl_stats {
     int iterations; /* Newton iterations (linear solves) in all [-] */
-    int anchors;    /* fast path: tangents factorised at converged points (its stability checks) [-] */
+    int factorisations; /* tangents factorised (Newton steps, stability checks) [-] */
 } rs_nl_stats;
 typedef struct rs_nl_options {
     int max_iter;          /* Newton iterations per step before the step is cut [-] */
