@@ -39,6 +39,7 @@ typedef struct nl_work {
     double *ut;       /* n_node x 3 translations [m] */
     double *rot;      /* n_node x 9 nodal rotation from the reference, minus I */
     double *fixcur;   /* n_fixed: value now imposed on each constrained dof [m, rad] */
+    char *fixed_dof;  /* n_dof: 1 at the constrained dofs */
     double *fix0;     /* n_fixed: stage 1 moves the imposed values fix0 + lambda (fixed_u - fix0); 0 but in
                        * a continued precompression */
     double *fint, *fext, *res, *du, *dfix, *xp, *rhs;

@@ -33,6 +33,7 @@ void nl_free(nl_work *w)
     free(w->ut);
     free(w->rot);
     free(w->fixcur);
+    free(w->fixed_dof);
     free(w->fix0);
     free(w->fint);
     free(w->fext);
@@ -118,31 +119,31 @@ int nl_assemble(nl_work *w, int tangent)
 void nl_residual(nl_work *w, double omega, double z_a, double lambda, const double *f_dead)
 {
     const rs_model *m = w->m;
-    size_t n = (size_t)m->n_dof;
+    double w2 = omega * omega, fref = 0.0, rf = 0.0, rm = 0.0;
+    if (w2 != 0.0) {
+        for (int i = 0; i < m->n_node; i++)
+            for (int c = 0; c < 6; c++) {
+                size_t k = 6 * (size_t)i + (size_t)c;
+                w->xp[k] = m->pos[k] + z_a * m->shift[k] + (c < 3 ? w->ut[3 * i + c] : 0.0);
+            }
+        rs_triplet_mult(m->G, w->xp, w->fext);
+    } else
+        memset(w->fext, 0, (size_t)m->n_dof * sizeof *w->fext);
     for (int i = 0; i < m->n_node; i++)
         for (int c = 0; c < 6; c++) {
             size_t k = 6 * (size_t)i + (size_t)c;
-            w->xp[k] = m->pos[k] + z_a * m->shift[k] + (c < 3 ? w->ut[3 * i + c] : 0.0);
+            double fe = w2 * w->fext[k] + (f_dead ? lambda * f_dead[k] : 0.0), r = w->fint[k] - fe;
+            w->fext[k] = fe;
+            w->res[k] = r;
+            if (c < 3) {
+                fref += fabs(fe);
+                if (w->fixed_dof[k])
+                    fref += fabs(r);
+                else
+                    rf += r * r;
+            } else if (!w->fixed_dof[k])
+                rm += r * r;
         }
-    rs_triplet_mult(m->G, w->xp, w->fext);
-    double w2 = omega * omega, fref = 0.0;
-    for (size_t k = 0; k < n; k++) {
-        w->fext[k] = w2 * w->fext[k] + (f_dead ? lambda * f_dead[k] : 0.0);
-        w->res[k] = w->fint[k] - w->fext[k];
-        if (k % 6 < 3) fref += fabs(w->fext[k]);
-    }
-    for (int k = 0; k < m->n_fixed; k++) {
-        if (m->fixed[k] % 6 < 3) fref += fabs(w->res[m->fixed[k]]);
-        w->xp[m->fixed[k]] = NAN; /* mark: not a free dof */
-    }
-    double rf = 0.0, rm = 0.0;
-    for (size_t k = 0; k < n; k++) {
-        if (isnan(w->xp[k])) continue;
-        if (k % 6 < 3)
-            rf += w->res[k] * w->res[k];
-        else
-            rm += w->res[k] * w->res[k];
-    }
     w->res_force = sqrt(rf);
     w->res_moment = sqrt(rm);
     w->fref = fref > 1e-300 ? fref : 1e-300;
@@ -248,6 +249,7 @@ nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *op
     w->s_ut = malloc(3 * nn * sizeof *w->s_ut);
     w->s_rot = malloc(9 * nn * sizeof *w->s_rot);
     w->fixcur = calloc(nf, sizeof *w->fixcur);
+    w->fixed_dof = calloc(n, 1);
     w->fix0 = calloc(nf, sizeof *w->fix0);
     w->s_fix = calloc(nf, sizeof *w->s_fix);
     w->dfix = calloc(nf, sizeof *w->dfix);
@@ -259,12 +261,13 @@ nl_work *nl_alloc(const rs_model *m, const rs_spring *s, const rs_nl_options *op
     w->xp = malloc(n * sizeof *w->xp);
     w->rhs = malloc(n * sizeof *w->rhs);
     w->kt = rs_triplet_alloc(m->n_dof, (size_t)w->n_elem * 78 + 16);
-    if (!w->t0 || !w->kl || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->fix0 || !w->s_fix || !w->dfix || !w->rprev ||
+    if (!w->t0 || !w->kl || !w->ut || !w->rot || !w->s_ut || !w->s_rot || !w->fixcur || !w->fixed_dof || !w->fix0 || !w->s_fix || !w->dfix || !w->rprev ||
         !w->fint || !w->fext || !w->res || !w->du || !w->xp || !w->rhs || !w->kt) {
         rs_diag_error(d, NULL, 0, NULL, "out of memory for the nonlinear solver (%d dofs)", m->n_dof);
         nl_free(w);
         return NULL;
     }
+    for (int k = 0; k < m->n_fixed; k++) w->fixed_dof[m->fixed[k]] = 1;
     for (int e = 0; e < w->n_elem; e++) {
         int a = w->elem[2 * e], b = w->elem[2 * e + 1];
         double ref[3];

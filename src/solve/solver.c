@@ -284,7 +284,9 @@ int rs_solver_solve(rs_solver *s, int nrhs, const double *f, const double *u_fix
     double *bx = b->x, w2 = s->omega * s->omega;
     for (int col = 0; col < nrhs; col++)
         for (size_t i = 0; i < nf; i++) bx[col * nf + i] = f[col * n + (size_t)s->global_of[i]];
-    for (int t = 0; t < 2 && nc; t++) {
+    int prescribed = 0; /* any nonzero prescribed value (Newton corrections at fixed supports have none) */
+    for (size_t k = 0; k < nc * (size_t)nrhs && !prescribed; k++) prescribed = u_fixed[k] != 0.0;
+    for (int t = 0; t < 2 && prescribed; t++) {
         const cholmod_sparse *a = t == 0 ? s->k_c : s->g_c;
         const int *ap = a->p, *ai = a->i;
         const double *ax = a->x;
