@@ -321,12 +321,14 @@ static int step_fast(nl_work *w, double omega0, double omega1, double z_a, int *
         double rho = it >= 2 ? dr / dr_prev : 0.5, left = rho < 1.0 ? dr * fmax(1.0, rho / (1.0 - rho)) : HUGE_VAL;
         if (small && it > 0 && left <= w->opt.reaction_rtol) return RS_OK;
         /* far from the path (the predictor's residual above NL_PREDICTOR_FAR),
-         * or diverging (the residual growing, not near the tolerance where
-         * round-off moves it): this step is left to the careful path, which may find
-         * the equilibrium of the point-by-point path where Newton from here
-         * could reach another (post-buckling springs have several) */
-        if ((it == 0 && worst > NL_PREDICTOR_FAR) || (it > 0 && worst > prev && worst > NL_NEAR * w->opt.rtol) ||
-            it >= w->opt.max_iter)
+         * or diverging (the residual growing after a full Newton step, not
+         * near the tolerance where round-off moves it): this step is left to
+         * the careful path, which may find the equilibrium of the
+         * point-by-point path where Newton from here could reach another
+         * (post-buckling springs have several).  Growing after a modified
+         * step only asks for a new tangent (below). */
+        if ((it == 0 && worst > NL_PREDICTOR_FAR) ||
+            (it > 0 && worst > prev && worst > NL_NEAR * w->opt.rtol && fresh) || it >= w->opt.max_iter)
             return RS_ERR_NUMERIC;
         fresh = 0;
         /* slow: a new tangent (full Newton); near the tolerance more
