@@ -173,7 +173,8 @@ static int bench_sweep(int per_coil, rs_sweep_method method, int repeats, int *n
 /* The nonlinear Figure-11 sweep (corotational helix, 100 speeds x 10
  * offsets) on the shipped inner spring: plain continuation (predictor 0) or
  * the fast path, threads as given; best of repeats [s], Newton iterations. */
-static int bench_nonlinear(int predictor, int threads, int repeats, double *best, int *iterations, rs_diag *d)
+static int bench_nonlinear(int predictor, int threads, int repeats, double *best, int *iterations,
+                           int *factorisations, rs_diag *d)
 {
     rs_spring s = bench_spring(8.0);
     rs_mesh *mesh = rs_mesh_helix(&s, RS_MESH_PER_COIL_DEFAULT, d);
@@ -195,6 +196,7 @@ static int bench_nonlinear(int predictor, int threads, int repeats, double *best
         status = rs_model_sweep_nonlinear_opt(m, &s, &o, SWEEP_SPEEDS, omega, SWEEP_OFFSETS, z_a, out, d);
         *best = fmin(*best, rs_wall_seconds() - t0);
         *iterations = stats.iterations;
+        *factorisations = stats.factorisations;
     }
     free(out);
     rs_model_free(m);
@@ -270,13 +272,13 @@ int rs_cmd_bench(int argc, char **argv, rs_diag *d)
     for (int pred = 0; pred < 2; pred++)
         for (int th = 1; th <= (pred ? 2 : 1); th++) {
             double best = 0.0;
-            int iters = 0;
-            int st = bench_nonlinear(pred, th, quick || !pred ? 1 : 3, &best, &iters, d);
+            int iters = 0, facts = 0;
+            int st = bench_nonlinear(pred, th, quick || !pred ? 1 : 3, &best, &iters, &facts, d);
             if (st != RS_OK) return st;
             printf("nonlinear Figure-11 sweep, %d speeds x %d offsets, %-12s %d thread%s (2166 dofs): best %.3f s, "
-                   "%d Newton iterations, %.1f us per point\n",
+                   "%d Newton iterations, %d factorisations, %.1f us per point\n",
                    SWEEP_SPEEDS, SWEEP_OFFSETS, pred ? "fast path," : "point by point,", th, th > 1 ? "s" : "", best,
-                   iters, 1e6 * best / (SWEEP_SPEEDS * SWEEP_OFFSETS));
+                   iters, facts, 1e6 * best / (SWEEP_SPEEDS * SWEEP_OFFSETS));
             fflush(stdout);
         }
     for (int pred = 0; pred < 2; pred++) {
