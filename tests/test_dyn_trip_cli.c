@@ -148,6 +148,26 @@ START_TEST(sweep_flexible_beta)
 }
 END_TEST
 
+/* --csv - cannot hold the trajectory and the seat forces: refused before any work, and no
+ * file called "-_springs.csv" appears (it did: the sibling of "-"). */
+START_TEST(trip_flexible_csv_stdout_refused)
+{
+    char flex_case[4200];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    const char *args[] = {"trip", flex_case, "--csv", "-", NULL};
+    char *out = NULL, *err = NULL;
+    int rc = rs_test_run_cli(args, &out, &err);
+    ck_assert_int_eq(rc, 2);
+    ck_assert_msg(strstr(err, "rotspring: error: trip: --csv - cannot be used with spring_model = \"flexible\"") &&
+                      strchr(err, '\n') == err + strlen(err) - 1,
+                  "stderr: %s", err);
+    ck_assert_str_eq(out, "");
+    ck_assert(!rs_test_exists("-_springs.csv"));
+    free(out);
+    free(err);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip_cli");
@@ -155,6 +175,7 @@ static Suite *suite(void)
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, trip_flexible_summary);
     tcase_add_test(tc, sweep_flexible_beta);
+    tcase_add_test(tc, trip_flexible_csv_stdout_refused);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -172,6 +172,12 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
     rs_cli_io_figure(&io, "--plot", a.plot);
     int flexible = tc.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
     char flex_csv[4200];
+    if (flexible && a.csv && !strcmp(a.csv, "-")) { /* two CSVs cannot share standard output */
+        rs_trip_case_free(&tc);
+        return rs_cli_usage_error(d, "trip",
+                                  "--csv - cannot be used with spring_model = \"flexible\": the run writes the "
+                                  "trajectory and FILE_springs.csv beside it (give --csv FILE.csv)");
+    }
     if (flexible && a.csv) {
         rs_cli_trip_flex_sibling(flex_csv, sizeof flex_csv, a.csv);
         rs_cli_io_output(&io, "--csv (spring seat forces)", flex_csv);
