@@ -267,6 +267,9 @@ START_TEST(reported_causes_are_real)
     snprintf(short_top, sizeof short_top, "%s/short_top.cfg", dir);
     copy_replacing(inner, near_solid, "installed_length = \"34 mm\"", "installed_length = \"16.3 mm\"");
     copy_replacing(trip, tiny, "travel = \"4 mm\"", "travel = \"1e-300 m\"");
+    char chain2[512];
+    snprintf(chain2, sizeof chain2, "%s/chain2.cfg", dir);
+    copy_replacing(inner, chain2, "model = \"bar\"; elements = 64;", "model = \"chain\"; elements = 2;");
     const struct {
         const char *args[12];
         int code, quiet; /* quiet: nothing on stdout (refused before the work) */
@@ -283,6 +286,12 @@ START_TEST(reported_causes_are_real)
          "error: --vtk-speed: 30000 rpm is at or past the critical speed 26649 rpm", NULL},
         {{"verify", inner, "--elements", "1", NULL}, 1, 0,
          "error: fe.elements: the bar model needs at least 2 elements", "every degree of freedom"},
+        /* a 2-element chain has one free dof: verify gives its rows and says the modes' check is
+         * not possible (it failed after the table, "rotspring: error: rotspring: error: ..."); modes
+         * refuses at fe.elements */
+        {{"verify", inner, "--model", "chain", "--elements", "2", NULL}, 0, 0,
+         "the modes' critical-speed check needs 3 free dofs (this chain model has 1)", "error"},
+        {{"modes", chain2, NULL}, 1, 0, "chain2.cfg:16: error: fe.elements: the model has 1 free dofs: too few", "rotspring: error"},
     };
     for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
         char *out = NULL, *err = NULL;

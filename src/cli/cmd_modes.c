@@ -84,6 +84,13 @@ int rs_cli_modes_critical(FILE *f, const rs_model *m, const rs_spring *s, double
 {
     int n = 0, st = RS_OK;
     double wc = rs_spring_critical_speed(s);
+    int free_dofs = m->n_dof - m->n_fixed;
+    if (free_dofs < RS_MODES_MIN_FREE_DOFS) { /* a check beside the LL' search, not the result: skip it */
+        rs_diag_warning(d, NULL, 0, NULL, "the modes' critical-speed check needs %d free dofs (this %s model has %d): "
+                        "not done", RS_MODES_MIN_FREE_DOFS, rs_model_kind_name(m->kind), free_dofs);
+        if (n_out) *n_out = 0;
+        return RS_OK;
+    }
     for (int fam = 0; fam < 2 && st == RS_OK; fam++) {
         if (fam == RS_FAMILY_LATERAL && m->kind != RS_MODEL_HELIX) break; /* 1D: axial only */
         double w = 0.0;
@@ -96,7 +103,7 @@ int rs_cli_modes_critical(FILE *f, const rs_model *m, const rs_spring *s, double
             continue;
         }
         if (st != RS_OK) {
-            for (int k = 0; k < quiet.n; k++) rs_diag_error(d, NULL, 0, NULL, "%s", quiet.text[k]);
+            rs_diag_append(d, &quiet); /* its lines are formatted already */
             break;
         }
         fprintf(f, "  lowest %s critical speed from the modes (lambda = 0, bisection): %.6g rpm (%.6g rad/s)", name,

@@ -506,8 +506,9 @@ static int solve_gyroscopic(rs_modes *w, double omega, int count, rs_mode *out, 
 
 int rs_modes_solve(rs_modes *w, double omega, int count, int coriolis, rs_mode *out, double *phi)
 {
-    if (w->n < 3) {
-        rs_diag_error(w->d, NULL, 0, NULL, "the model has %d free dofs: too few for modes (use more elements)", w->n);
+    if (w->n < RS_MODES_MIN_FREE_DOFS) {
+        rs_diag_error(w->d, NULL, 0, "fe.elements", "the model has %d free dofs: too few for modes (use more elements)",
+                      w->n);
         return RS_ERR_INPUT;
     }
     if (count < 1 || count >= w->n - 1) {

@@ -28,6 +28,7 @@ typedef enum {
 } rs_mode_kind;
 #define RS_MODE_FRACTIONS 4   /* axial, lateral_y, lateral_x, torsional */
 #define RS_MODE_DOMINANT 0.5  /* a kind needs at least this fraction of the kinetic energy */
+#define RS_MODES_MIN_FREE_DOFS 3 /* fewer free dofs leave no room for ARPACK (rs_modes_solve refuses) */
 /* "axial", "lateral_y", "lateral_x", "torsional", "mixed". */
 const char *rs_mode_kind_name(rs_mode_kind kind);
 
