@@ -342,6 +342,25 @@ START_TEST(adjust_round_trip)
 }
 END_TEST
 
+/* --target 0 or below was taken as "no target": the chart without the solution, exit 0 */
+START_TEST(adjust_target_must_be_positive)
+{
+    const char *targets[] = {"0", "-5", "-3300 rpm", "0 rpm"};
+    for (size_t i = 0; i < sizeof targets / sizeof targets[0]; i++) {
+        const char *args[] = {"adjust", trip_case(), "--target", targets[i], NULL};
+        char *out = NULL, *err = NULL;
+        int rc = rs_test_run_cli(args, &out, &err);
+        ck_assert_msg(rc == 2, "--target %s: exit %d", targets[i], rc);
+        ck_assert_msg(strstr(err, "rotspring: error: adjust: --target: a trip speed must be positive") &&
+                          strchr(err, '\n') == err + strlen(err) - 1,
+                      "--target %s: %s", targets[i], err);
+        ck_assert_str_eq(out, "");
+        free(out);
+        free(err);
+    }
+}
+END_TEST
+
 START_TEST(fe_curves_feed_the_trip_solver)
 {
     /* bar-model curves (64 elements, within ~1e-4 of the closed form) must give the
@@ -723,6 +742,7 @@ int main(void)
     tcase_add_test(tc, sweep_trends);
     tcase_add_test(tc, sweep_bad_keys);
     tcase_add_test(tc, adjust_round_trip);
+    tcase_add_test(tc, adjust_target_must_be_positive);
     tcase_add_test(tc, fe_curves_feed_the_trip_solver);
     tcase_add_test(tc, every_csv_is_strict);
     tcase_add_test(tc, error_lines_mean_nonzero_exit);

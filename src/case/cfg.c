@@ -221,6 +221,7 @@ static const plausible ranges[] = {
     {"start", RS_DIM_ANGULAR_SPEED, 0, 1e5, 0, "a shaft speed"},
     {"end_speed", RS_DIM_ANGULAR_SPEED, 0, 1e5, 0, "a shaft speed"},
     {"target", RS_DIM_ANGULAR_SPEED, 0, 1e5, 0, "a shaft speed"},
+    {"acceptance", RS_DIM_ANGULAR_SPEED, 0, 1e5, 0, "a trip speed"},
     {"acceleration", RS_DIM_ANGULAR_ACCEL, 1e-3, 1e6, 1, "a shaft acceleration"},
     {"deceleration", RS_DIM_ANGULAR_ACCEL, 1e-3, 1e6, 0, "a shaft deceleration"},
     {"thread_pitch", RS_DIM_LENGTH, 1e-5, 0.1, 0, "a thread pitch"},

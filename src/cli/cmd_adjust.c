@@ -95,6 +95,10 @@ int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
         rs_trip_case_free(&tc);
         return rs_cli_usage_error(d, "adjust", "--target: %s (got \"%s\")", why, a.target);
     }
+    if (a.target && !(target > 0)) { /* 0 would silently mean "no target" */
+        rs_trip_case_free(&tc);
+        return rs_cli_usage_error(d, "adjust", "--target: a trip speed must be positive (got \"%s\")", a.target);
+    }
     if (!tc.has_adjustment) {
         rs_diag_error(d, tc.path, 0, "adjustment", "missing group { thread_pitch = ...; turns = {...}; }");
         rs_trip_case_free(&tc);
