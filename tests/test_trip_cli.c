@@ -361,6 +361,39 @@ START_TEST(adjust_target_must_be_positive)
 }
 END_TEST
 
+/* A plunger that only just snaps: static springs (k l), no friction, spindle held, r_0 a hair
+ * below the precompression l, so F_2(x) = m w_2^2 (r_0 + x) - k (l + x) = c x with
+ * c = k (l / r_0 - 1) << k, and the paper's travel time is exact: W = c x^2/2, v = x sqrt(c/m),
+ * t_2 = X^2 / int_0^X v dx = 2 sqrt(m / c).  The estimate's quadrature asked for less than the
+ * rounding of F (a difference of 28 N forces) and failed: "quadrature failed", exit 3. */
+START_TEST(paper_estimate_barely_snapping)
+{
+    char cfg[512], sum[512];
+    snprintf(cfg, sizeof cfg, "%s/barely.cfg", rs_test_tmpdir());
+    snprintf(sum, sizeof sum, "%s/barely.csv", rs_test_tmpdir());
+    FILE *in = fopen(rs_test_source_path("tests/data/tolerance_exact.cfg"), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[1024];
+    while (fgets(line, sizeof line, in)) {
+        char *at = strstr(line, "eccentricity = \"4.08 mm\"");
+        if (at)
+            fprintf(out, "%.*seccentricity = \"5.9994 mm\"%s", (int)(at - line), line, at + strlen("eccentricity = \"4.08 mm\""));
+        else
+            fputs(line, out);
+    }
+    fclose(in);
+    fclose(out);
+    const char *args[] = {"trip", cfg, "--method", "paper", "--summary", sum, NULL};
+    char *err = NULL;
+    int rc = rs_test_run_cli(args, NULL, &err);
+    ck_assert_msg(rc == 0, "exit %d: %s", rc, err);
+    free(err);
+    double k = 4700.0, l = 6e-3, r0 = 5.9994e-3, m = 0.045, c = k * (l / r0 - 1.0);
+    double t2 = rs_test_summary_value(sum, "paper_t2_s", NULL, 0);
+    ck_assert_msg(fabs(t2 / (2.0 * sqrt(m / c)) - 1.0) < 1e-6, "t_2 = %.10g s, exact %.10g s", t2, 2.0 * sqrt(m / c));
+}
+END_TEST
+
 START_TEST(fe_curves_feed_the_trip_solver)
 {
     /* bar-model curves (64 elements, within ~1e-4 of the closed form) must give the
@@ -743,6 +776,7 @@ int main(void)
     tcase_add_test(tc, sweep_bad_keys);
     tcase_add_test(tc, adjust_round_trip);
     tcase_add_test(tc, adjust_target_must_be_positive);
+    tcase_add_test(tc, paper_estimate_barely_snapping);
     tcase_add_test(tc, fe_curves_feed_the_trip_solver);
     tcase_add_test(tc, every_csv_is_strict);
     tcase_add_test(tc, error_lines_mean_nonzero_exit);

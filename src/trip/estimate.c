@@ -8,6 +8,7 @@
 #define W_RTOL 1e-12 /* inner integral W(x) */
 #define V_RTOL 1e-10 /* outer integral of v(x) */
 #define CHEB_N 16     /* Chebyshev interpolant of F(x) over the travel */
+#define F_ROUNDING 1e-13 /* relative rounding of the net force's terms, with a margin of about 500 ulp */
 #define CHEB_TAIL 1e-14 /* its last coefficients below this times |F(0)| + |F(X)|: F is that smooth */
 
 /* One travel: a body of mass m moving x in [0, X] under the net force F(x)
@@ -20,6 +21,7 @@ typedef struct travel {
     double friction; /* rest friction subtracted (P34, P40) [N] */
     double mass;     /* [kg] */
     double f_scale;  /* |F| scale for the W < 0 test [N] */
+    double f_floor;  /* F's rounding level: F is a difference of centrifugal and spring forces [N] */
     double w_min;    /* most negative W met [J] */
     double x_neg;    /* where [m] */
     double len;      /* the travel X [m] */
@@ -77,7 +79,7 @@ static int chebyshev_work(travel *tr)
         }
         a[k] = 2.0 * sum / CHEB_N * ((k == 0 || k == CHEB_N) ? 0.5 : 1.0);
     }
-    if (fabs(a[CHEB_N - 1]) + fabs(a[CHEB_N]) > CHEB_TAIL * fmax(tr->f_scale, fmax_abs)) return RS_OK;
+    if (fabs(a[CHEB_N - 1]) + fabs(a[CHEB_N]) > CHEB_TAIL * fmax(tr->f_scale, fmax_abs) + tr->f_floor) return RS_OK;
     /* int T_0 = T_1, int T_k = T_{k+1}/(2(k+1)) - T_{k-1}/(2(k-1)); the constant makes W(0) = 0 */
     double at_start = 0.0;
     for (int k = 1; k <= CHEB_N + 1; k++) {
@@ -102,7 +104,7 @@ static int speed_integrand(double s, void *ctx, double *g)
     if (tr->smooth) {
         w = 0.5 * tr->len * chebyshev_sum(tr->anti, CHEB_N + 1, 2.0 * x / tr->len - 1.0);
     } else {
-        int st = trip_integrate(net_force, tr, 0.0, x, 1e-14 * tr->f_scale * x, W_RTOL, &w, &err);
+        int st = trip_integrate(net_force, tr, 0.0, x, fmax(1e-14 * tr->f_scale, tr->f_floor) * x, W_RTOL, &w, &err);
         if (st != RS_OK) return st;
     }
     if (w < tr->w_min) {
@@ -126,6 +128,21 @@ static int travel_time(travel *tr, double len, double *t, double *vbar, rs_diag 
         return st;
     }
     tr->f_scale = fabs(f0) + fabs(f1);
+    /* Near an onset F is a small difference of forces of the size of the centrifugal load: no
+     * tolerance on W or on F's series may ask for less than their rounding (a plunger that only
+     * just snaps has |F| << that load over its whole travel, and the quadrature then never met
+     * 1e-14 |F|: "quadrature failed") */
+    trip_forces fo0, fo1;
+    trip_frame fr = {tr->omega, 0.0, 0.0, 0.0};
+    int k = tr->inner ? TRIP_Q2 : TRIP_Q1;
+    double q2_start = tr->inner ? 0.0 : tr->q2_pair, q1_end = tr->inner ? 0.0 : len,
+           q2_end = tr->inner ? len : tr->q2_pair; /* as net_force places x */
+    if ((st = trip_eval_forces(tr->p, &fr, 0.0, q2_start, 0.0, 0.0, &fo0)) != RS_OK ||
+        (st = trip_eval_forces(tr->p, &fr, q1_end, q2_end, 0.0, 0.0, &fo1)) != RS_OK) {
+        rs_diag_error(d, NULL, 0, "trip", "paper estimate, %s: %s", what, rs_strerror(st));
+        return st;
+    }
+    tr->f_floor = F_ROUNDING * (fabs(fo0.cent[k]) + fabs(fo1.cent[k]));
     tr->w_min = 0.0;
     tr->x_neg = 0.0;
     tr->len = len;
