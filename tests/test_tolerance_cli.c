@@ -339,6 +339,59 @@ START_TEST(plot_keeps_script_and_data)
 }
 END_TEST
 
+/* cases/trip.cfg with one more line: its path in cfg, the added line's number returned. */
+static int trip_case_plus(const char *cfg, const char *extra)
+{
+    FILE *in = fopen(rs_test_source_path("cases/trip.cfg"), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[2048];
+    int n = 0;
+    while (fgets(line, sizeof line, in)) {
+        fputs(line, out);
+        n++;
+    }
+    fprintf(out, "%s\n", extra);
+    fclose(in);
+    fclose(out);
+    return n + 1;
+}
+
+/* A point the study cannot evaluate is one error line at the tolerance that put it there: a
+ * one-at-a-time point at the entry's line (gravity 0 +- 1 m/s^2 reaches -1 m/s^2), a sample
+ * beyond +-3 sigma at the tolerances list (a normal free length 40 +- 5.9 mm gets below the
+ * installed 34 mm in about 1 of 900 samples).  Both gave two lines without a line number. */
+START_TEST(failing_points_are_one_line)
+{
+    const char *dir = rs_test_tmpdir();
+    char cfg[512], sum[512], want[1024];
+    snprintf(cfg, sizeof cfg, "%s/t.cfg", dir);
+    snprintf(sum, sizeof sum, "%s/s.csv", dir);
+    static const struct {
+        const char *tolerances, *samples, *message;
+    } runs[] = {
+        {"tolerances = ( { setting = \"environment.gravity\"; plus_minus = \"1 m/s^2\"; } );", "10",
+         "error: tolerances.[0].plus_minus: environment.gravity = -1 m/s^2 at its -tol: environment.gravity: must "
+         "not be negative"},
+        {"tolerances = ( { setting = \"springs.[0].free_length\"; plus_minus = \"5.9 mm\"; } );", "10000",
+         "error: tolerances: the study stops at sample "},
+    };
+    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
+        int line = trip_case_plus(cfg, runs[i].tolerances);
+        snprintf(want, sizeof want, "%s:%d: %s", cfg, line, runs[i].message);
+        char *err = NULL;
+        int code = run_study(cfg, runs[i].samples, "1", "2", sum, NULL, &err);
+        ck_assert_msg(code == 1, "run %zu: exit %d", i, code);
+        const char *at = strstr(err, want);
+        ck_assert_msg(at != NULL, "run %zu: no \"%s\" in\n%s", i, want, err);
+        ck_assert_msg(strstr(err, "error:") == strstr(at, "error:") && !strstr(strstr(at, "error:") + 6, "error:"),
+                      "run %zu: more than one error line:\n%s", i, err);
+        ck_assert_msg(!rs_test_exists(sum), "run %zu wrote its summary", i);
+        if (i == 1) ck_assert_ptr_nonnull(strstr(at, "installed_length: exceeds free_length"));
+        free(err);
+    }
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("tolerance_cli");
@@ -348,6 +401,7 @@ int main(void)
     tcase_add_test(tc, normal_free_length_against_quadrature);
     tcase_add_test(tc, shipped_study_nominal_and_thread_independence);
     tcase_add_test(tc, bad_tolerances_and_usage);
+    tcase_add_test(tc, failing_points_are_one_line);
     tcase_add_test(tc, plot_keeps_script_and_data);
     tcase_add_test(tc, curves_case_by_the_ratio);
     tcase_add_test(tc, fe_per_sample_agrees_with_the_ratio);

@@ -305,6 +305,8 @@ START_TEST(sweep_bad_keys)
         ck_assert_msg(rc == 1, "%s: exit %d", bad[i].set, rc);
         ck_assert_msg(rs_test_dir_entries(dir) == 0, "%s left a file behind", bad[i].set);
         ck_assert_msg(strncmp(err, bad[i].message, strlen(bad[i].message)) == 0, "%s: got \"%s\"", bad[i].set, err);
+        /* one line: the step that stopped the sweep is in it (it was a second error line) */
+        ck_assert_msg(strchr(err, '\n') == err + strlen(err) - 1, "%s: more than one line:\n%s", bad[i].set, err);
         ck_assert_msg(out[0] == '\0', "%s: stdout \"%s\"", bad[i].set, out);
         free(out);
         free(err);

@@ -140,6 +140,32 @@ START_TEST(diag_format)
 }
 END_TEST
 
+/* annotate adds context to the errors only; fold makes the errors from an index one line at a
+ * better place, keeping the warnings and the first error's text */
+START_TEST(diag_annotate_and_fold)
+{
+    rs_diag *d = rs_diag_alloc();
+    rs_diag_error(d, "a.cfg", 3, "x", "before");
+    int from = d->n;
+    rs_diag_error(d, "--set", 0, "k", "bad");
+    rs_diag_warning(d, "a.cfg", 4, "w", "careful");
+    rs_diag_annotate(d, from, " (step %d)", 2);
+    ck_assert_str_eq(d->text[0], "a.cfg:3: error: x: before");
+    ck_assert_str_eq(d->text[1], "--set: error: k: bad (step 2)");
+    ck_assert_str_eq(d->text[2], "a.cfg:4: warning: w: careful");
+    rs_diag_error(d, "a.cfg", 0, "y", "second");
+    rs_diag_fold(d, from, "a.cfg", 9, "tolerances", "sample %d", 7);
+    ck_assert_int_eq(d->n, 3);
+    ck_assert_int_eq(d->n_errors, 2);
+    ck_assert_int_eq(d->n_warnings, 1);
+    ck_assert_str_eq(d->text[1], "a.cfg:4: warning: w: careful");
+    ck_assert_str_eq(d->text[2], "a.cfg:9: error: tolerances: sample 7: k: bad (step 2) (and 1 more)");
+    rs_diag_fold(d, d->n, "a.cfg", 1, NULL, "nothing to fold");
+    ck_assert_str_eq(d->text[3], "a.cfg:1: error: nothing to fold");
+    rs_diag_free(d);
+}
+END_TEST
+
 static char *read_all(const char *path)
 {
     FILE *f = fopen(path, "r");
@@ -183,6 +209,7 @@ int main(void)
     Suite *s = suite_create("util");
     TCase *tc = tcase_create("units");
     tcase_add_test(tc, units_convert);
+    tcase_add_test(tc, diag_annotate_and_fold);
     tcase_add_test(tc, speed_units_count_revolutions);
     tcase_add_test(tc, units_refuse);
     tcase_add_test(tc, units_environment);

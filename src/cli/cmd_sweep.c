@@ -161,10 +161,14 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
         snprintf(value, sizeof value, "%.17g%s%s", x[i], a.unit[0] ? " " : "", a.unit);
         rs_case_override ov = {a.key, value};
         rs_trip_case tc;
+        int from = d->n, errors = d->n_errors;
         status = rs_trip_case_load(a.case_path, &ov, 1, &tc, d);
-        if (status != RS_OK) {
-            rs_diag_error(d, "--set", 0, a.key, "the sweep stops at %s = %s: the case is invalid there (see above)",
-                          a.key, value);
+        if (status != RS_OK) { /* the step goes into the same line: one line per problem */
+            if (d->n_errors > errors && d->n > from)
+                rs_diag_annotate(d, from, " (the sweep stops at %s = %s)", a.key, value);
+            else
+                rs_diag_error(d, "--set", 0, a.key, "the sweep stops at %s = %s: the case is invalid there", a.key,
+                              value);
             break;
         }
         if (i == 0) { /* the header once the key is known to work */

@@ -72,20 +72,42 @@ static int parse_args(int argc, char **argv, tolerance_args *a, rs_diag *d)
     return RS_OK;
 }
 
-/* Name the point the study stopped at (its own messages are in d already). */
-static void report_failure(rs_diag *d, const rs_trip_case *base, long i, const double *x)
+/* The values of a point, "SETTING = VALUE UNIT, ..." (each tolerance's unit). */
+static void point_text(char *what, size_t len, const rs_trip_case *base, const double *x)
 {
-    char what[1200] = "";
+    what[0] = '\0';
     for (int j = 0; j < base->n_tolerances; j++) {
         size_t used = strlen(what);
         const rs_tolerance *t = &base->tolerances[j];
-        snprintf(what + used, sizeof what - used, "%s%s = %.6g%s%s", j ? ", " : "", t->setting, x[j] / t->unit_scale,
+        snprintf(what + used, len - used, "%s%s = %.6g%s%s", j ? ", " : "", t->setting, x[j] / t->unit_scale,
                  t->unit[0] ? " " : "", t->unit);
     }
-    if (i < 0)
-        rs_diag_error(d, base->path, 0, "tolerances", "the study stops at the nominal or one-at-a-time point %s", what);
-    else
-        rs_diag_error(d, base->path, 0, "tolerances", "the study stops at sample %ld (%s): see above", i, what);
+}
+
+/* A point the study cannot evaluate: its errors (from index from on in d) become one line at the
+ * tolerance that put it there (one-at-a-time point k > 0) or at the tolerances list (a sample),
+ * since the setting's own line holds the nominal value, not the one that failed. */
+static void report_failure(rs_diag *d, int from, const rs_trip_case *base, int k, long sample, const double *x)
+{
+    char what[1200];
+    if (k > 0) {
+        int j = (k - 1) / 2;
+        const rs_tolerance *t = &base->tolerances[j];
+        char path[64];
+        snprintf(path, sizeof path, "tolerances.[%d].plus_minus", j);
+        rs_diag_fold(d, from, base->path, t->line, path, "%s = %.6g%s%s at its %ctol", t->setting,
+                     x[j] / t->unit_scale, t->unit[0] ? " " : "", t->unit, k % 2 ? '-' : '+');
+        return;
+    }
+    point_text(what, sizeof what, base, x);
+    if (k == 0) { /* the nominal point: its own messages are placed already */
+        rs_diag_annotate(d, from, " (the study's nominal point)");
+        return;
+    }
+    const char *file = base->path;
+    int line = 0;
+    rs_trip_case_locate(base, "tolerances", &file, &line);
+    rs_diag_fold(d, from, base->path, line, "tolerances", "the study stops at sample %ld (%s)", sample, what);
 }
 
 int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
@@ -136,11 +158,12 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         for (int j = 0; j < nt; j++) x[j] = inputs[j].nominal;
         if (k > 0) x[(k - 1) / 2] += (k % 2 ? -1 : 1) * inputs[(k - 1) / 2].plus_minus;
         rs_diag *sink = k == 0 ? d : rs_diag_alloc(); /* the nominal's warnings, once */
+        int from = sink ? sink->n : 0;
         if (!sink) status = RS_ERR_NOMEM;
         if (sink) status = rs_cli_study_point(study, x, &oat[k], sink);
+        if (sink && status != RS_OK && status != RS_ERR_NOMEM) report_failure(sink, from, &base, k, -1, x);
         if (status != RS_OK && sink != d) rs_diag_append(d, sink);
         if (sink != d) rs_diag_free(sink);
-        if (status != RS_OK) report_failure(d, &base, -1, x);
     }
     if (status == RS_OK && rank == 0) rs_trip_case_echo(stderr, &base); /* the echo is a diagnostic (README) */
     if (status == RS_OK && rank == 0 && rs_cli_study_uses_ratio(study))
@@ -163,6 +186,7 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     if (status == RS_OK) {
         long first, last;
         rs_study_block(a.samples, rank, ranks, &first, &last);
+        int from = d->n;
         for (long i = first; i < last; i++) seq[i] = RS_SEQ_NONE;
         status = rs_cli_study_samples(study, &plan, first, last, rank == 0 && (a.progress || isatty(2)), ranks, y,
                                       seq, &failed, d);
@@ -171,7 +195,7 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         if (status == RS_OK) status = rs_study_gather(seq, a.samples, RS_OK, &none);
         if (status != RS_OK && failed >= 0) {
             rs_study_sample(&plan, failed, x);
-            report_failure(d, &base, failed, x);
+            report_failure(d, from, &base, -1, failed, x);
         }
     }
     double seconds = omp_get_wtime() - t0;

@@ -1,6 +1,7 @@
 /* diag.c: collect one-line diagnostics for the CLI to print */
 /* SPDX-License-Identifier: MIT */
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -110,4 +111,53 @@ void rs_diag_append(rs_diag *d, const rs_diag *from)
         d->severity[d->n] = from->severity[i];
         d->n++;
     }
+}
+
+void rs_diag_annotate(rs_diag *d, int from, const char *fmt, ...)
+{
+    if (!d) return;
+    char extra[RS_DIAG_LEN];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(extra, sizeof extra, fmt, ap);
+    va_end(ap);
+    for (int i = from < 0 ? 0 : from; i < d->n; i++) {
+        if (d->severity[i] != RS_SEV_ERROR) continue;
+        size_t used = strlen(d->text[i]);
+        snprintf(d->text[i] + used, RS_DIAG_LEN - used, "%s", extra);
+    }
+}
+
+void rs_diag_fold(rs_diag *d, int from, const char *file, int line, const char *setting, const char *fmt, ...)
+{
+    if (!d) return;
+    if (from < 0) from = 0;
+    char head[RS_DIAG_LEN], cause[RS_DIAG_LEN] = "";
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(head, sizeof head, fmt, ap);
+    va_end(ap);
+    int kept = from, folded = 0;
+    for (int i = from; i < d->n; i++) {
+        if (d->severity[i] != RS_SEV_ERROR) { /* warnings stay, in order */
+            if (kept != i) {
+                memcpy(d->text[kept], d->text[i], RS_DIAG_LEN);
+                d->severity[kept] = d->severity[i];
+            }
+            kept++;
+            continue;
+        }
+        if (!folded++) {
+            const char *tag = strstr(d->text[i], ": error: ");
+            snprintf(cause, sizeof cause, "%s", tag ? tag + 9 : d->text[i]);
+        }
+    }
+    d->n = kept;
+    d->n_errors -= folded;
+    char more[48] = "";
+    if (folded > 1) snprintf(more, sizeof more, " (and %d more)", folded - 1);
+    if (folded)
+        rs_diag_add(d, RS_SEV_ERROR, file, line, setting, "%s: %s%s", head, cause, more);
+    else
+        rs_diag_add(d, RS_SEV_ERROR, file, line, setting, "%s", head);
 }

@@ -82,6 +82,15 @@ void rs_diag_print(rs_diag *d, FILE *f);
  * outcomes a caller reports in its results (the rule: an error line means
  * a non-zero exit, anything else is a warning). */
 void rs_diag_demote(rs_diag *d, int from);
+/* Append text (printf-style) to every error kept from message index from on: the context a
+ * caller knows and the message's author did not (" (the sweep stops at KEY = VALUE)"). */
+void rs_diag_annotate(rs_diag *d, int from, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* Replace the errors kept from index from on by one error at FILE:LINE SETTING whose text is
+ * fmt's followed by ": " and the first of them without its "FILE:LINE: error: " (the others
+ * are counted: "(and N more)").  Warnings stay.  For a failure that the caller can place
+ * better than the code that found it (a tolerance sample, at its tolerance's line). */
+void rs_diag_fold(rs_diag *d, int from, const char *file, int line, const char *setting, const char *fmt, ...)
+    __attribute__((format(printf, 6, 7)));
 /* Append the messages and counts of from to d, in order (per-thread collectors). */
 void rs_diag_append(rs_diag *d, const rs_diag *from);
 /* True when enough errors were collected that input checking should stop. */
