@@ -147,6 +147,10 @@ START_TEST(regression_recovers_a_linear_model)
     ck_assert_rel(share[0], v0 / (v0 + v1), 0.05);
     ck_assert_rel(share[1], v1 / (v0 + v1), 0.05);
     ck_assert(fabs(share[0] + share[1] + share[2] - 1) < 0.03);
+    /* an output that does not vary (a tolerance on a setting the trip speed ignores) has no
+     * variance to share: it gave R^2 = 1 from rounding over rounding */
+    for (long i = 0; i < n; i++) y[i] = 3302.957212345678;
+    ck_assert_int_eq(rs_study_variance_shares(x, y, n, 3, slope, share, &r2), RS_ERR_PHYSICS);
     free(x);
     free(y);
 }

@@ -137,6 +137,14 @@ static int read_entry(rs_reader *r, const config_setting_t *root, const config_s
                       "%s is part of the study, not of the bolt", key);
         return RS_ERR_INPUT;
     }
+    /* like sweep --set spindle.deceleration: settings no trip speed depends on */
+    int adjust_only = !strncmp(key, "adjustment.", 11), rundown_only = !strcmp(key, "spindle.deceleration");
+    if (adjust_only || rundown_only) {
+        rs_diag_error(r->diag, RS_CFG_AT(r, config_setting_get_member(g, "setting")), p_set,
+                      "%s does not act on the trip speed (%s): a tolerance on it would change no sample", key,
+                      adjust_only ? "it is for rotspring adjust" : "the run-down of trip --rundown");
+        return RS_ERR_INPUT;
+    }
     int nominal_dim;
     if (nominal_of(r, root, config_setting_get_member(g, "setting"), p_set, key, &t->nominal, &nominal_dim) != RS_OK)
         return RS_ERR_INPUT;

@@ -66,6 +66,9 @@ void rs_study_print(FILE *f, const rs_study_report *r)
         double sum = 0;
         for (int j = 0; j < tc->n_tolerances; j++) sum += r->share[j];
         fprintf(f, "  the linear fit explains R^2 = %.5f of the variance (the shares add up to %.5f)\n", r->r2, sum);
+    } else {
+        fprintf(f, "  no variance shares: %s\n",
+                s->std > 1e-12 * fabs(s->mean) ? "fewer tripping samples than tolerances + 2" : "the trip speed does not vary over the samples");
     }
     fprintf(f, "How the samples trip (%s):", !strcmp(r->method, "dynamic") ? "as simulated" : "the static sequence");
     for (int k = 0; k < RS_STUDY_SEQUENCES; k++)

@@ -99,7 +99,8 @@ void rs_study_wilson(long k, long n, double z, double *lo, double *hi);
  * var(y), the part of the output's variance due to input j when the inputs
  * are independent; *r2 the fit's coefficient of determination.  slope may be
  * NULL.  RS_OK, RS_ERR_NOMEM, RS_ERR_NUMERIC (rank-deficient) or
- * RS_ERR_PHYSICS (fewer valid samples than n_inputs + 2). */
+ * RS_ERR_PHYSICS (fewer valid samples than n_inputs + 2, or y does not vary: its spread
+ * within 1e-12 of its mean). */
 int rs_study_variance_shares(const double *x, const double *y, long n, int n_inputs, double *slope, double *share,
                              double *r2);
 

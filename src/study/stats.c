@@ -125,6 +125,8 @@ int rs_study_variance_shares(const double *x, const double *y, long n, int n_inp
         free(work);
         if (status == RS_OK && info != 0) status = RS_ERR_NUMERIC;
     }
+    /* a trip speed that does not vary (to rounding of its mean) has no variance to share */
+    if (status == RS_OK && !(var_y > (double)m * (1e-12 * mean_y) * (1e-12 * mean_y))) status = RS_ERR_PHYSICS;
     if (status == RS_OK) {
         /* b[0..cols) are the coefficients; b[cols..rows) the residual's components */
         double ss_res = 0;
