@@ -100,18 +100,20 @@ static int read_entry(rs_reader *r, const config_setting_t *root, const config_s
     snprintf(p_dist, sizeof p_dist, "%s.distribution", path);
     /* plus_minus: a string with a unit, or a plain number (SI) */
     const config_setting_t *spm = config_setting_get_member(g, "plus_minus");
-    char pm_text[64] = "";
+    char pm_text[64] = "", pm_show[64] = ""; /* the value as read (%.17g), as the user wrote it (%.15g) */
     if (!spm) {
         rs_diag_error(r->diag, RS_CFG_AT(r, g), p_pm, "missing required setting");
         ok = 0;
     } else if (config_setting_type(spm) == CONFIG_TYPE_STRING) {
         pm = config_setting_get_string(spm);
         snprintf(pm_text, sizeof pm_text, "%s", pm);
+        snprintf(pm_show, sizeof pm_show, "%s", pm);
     } else if (config_setting_type(spm) == CONFIG_TYPE_FLOAT || config_setting_type(spm) == CONFIG_TYPE_INT ||
                config_setting_type(spm) == CONFIG_TYPE_INT64) {
         double v = config_setting_type(spm) == CONFIG_TYPE_FLOAT ? config_setting_get_float(spm)
                                                                  : (double)config_setting_get_int64(spm);
         snprintf(pm_text, sizeof pm_text, "%.17g", v);
+        snprintf(pm_show, sizeof pm_show, "%.15g", v);
     } else {
         rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "expected a quantity (\"0.01 mm\", or a number in SI)");
         ok = 0;
@@ -153,11 +155,11 @@ static int read_entry(rs_reader *r, const config_setting_t *root, const config_s
     unit_part(pm_text, unit, sizeof unit);
     if (pm_dim < 0) {
         rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "expected a number with a unit, e.g. \"0.01 mm\" (got \"%s\")",
-                      pm_text);
+                      pm_show);
         return RS_ERR_INPUT;
     }
     if (nominal_dim >= 0 && pm_dim != RS_DIM_NONE && pm_dim != nominal_dim) {
-        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "\"%s\" is not in the units of %s (%s, e.g. %s)", pm_text, key,
+        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "\"%s\" is not in the units of %s (%s, e.g. %s)", pm_show, key,
                       rs_dim_si_unit((rs_dim)nominal_dim), rs_dim_examples((rs_dim)nominal_dim));
         return RS_ERR_INPUT;
     }
@@ -167,12 +169,13 @@ static int read_entry(rs_reader *r, const config_setting_t *root, const config_s
     snprintf(t->unit, sizeof t->unit, "%s", unit);
     t->unit_scale = unit[0] ? si_difference(1.0, unit, t->dim) : 1.0;
     if (!(t->plus_minus > 0) || !isfinite(t->plus_minus)) {
-        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "must be positive (got \"%s\")", pm_text);
+        rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm, "must be positive (got \"%s\")", pm_show);
         return RS_ERR_INPUT;
     }
     if (t->plus_minus >= fabs(t->nominal) && t->nominal != 0) {
         rs_diag_error(r->diag, RS_CFG_AT(r, spm), p_pm,
-                      "+-%s is as large as the value of %s itself: a tolerance is a small scatter", pm_text, key);
+                      "+-%s is as large as the value of %s itself: a tolerance is a small scatter%s", pm_show, key,
+                      unit[0] ? "" : " (a bare number is in SI units)");
         return RS_ERR_INPUT;
     }
     return RS_OK;
