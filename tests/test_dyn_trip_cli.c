@@ -168,6 +168,48 @@ START_TEST(trip_flexible_csv_stdout_refused)
 }
 END_TEST
 
+/* What runs the quasi-static closed form on a flexible case says so, at spring_model's line
+ * (it did not: adjust, tolerance, --method paper and the run-down looked as if the bars ran). */
+START_TEST(flexible_unused_is_a_warning)
+{
+    char flex_case[4200], tol_case[512], want[4400];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    snprintf(tol_case, sizeof tol_case, "%s/flex_tol.cfg", rs_test_tmpdir());
+    FILE *in = fopen(flex_case, "r"), *out = fopen(tol_case, "w");
+    ck_assert(in && out);
+    char line[2048];
+    int spring_model_line = 0, n = 0;
+    while (fgets(line, sizeof line, in)) {
+        n++;
+        if (!strncmp(line, "spring_model", 12)) spring_model_line = n;
+        fputs(line, out);
+    }
+    fputs("tolerances = ( { setting = \"inner_plunger.mass\"; plus_minus = \"0.2 g\"; } );\n", out);
+    fclose(in);
+    fclose(out);
+    const struct {
+        const char *args[8], *what;
+    } runs[] = {
+        {{"adjust", flex_case, "--method", "paper", NULL}, "adjust"},
+        {{"trip", flex_case, "--method", "paper", NULL}, "--method paper"},
+        {{"sweep", flex_case, "--method", "paper", "--set", "spindle.acceleration=10:20:2", NULL}, "--method paper"},
+        {{"tolerance", tol_case, "--samples", "10", NULL}, "tolerance"},
+    };
+    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
+        const char *path = i == 3 ? tol_case : flex_case;
+        snprintf(want, sizeof want,
+                 "%s:%d: warning: spring_model: \"flexible\" is simulated on the run-up by trip and sweep with the "
+                 "dynamic method; %s uses the quasi-static closed form\n",
+                 path, spring_model_line, runs[i].what);
+        char *err = NULL;
+        int rc = rs_test_run_cli(runs[i].args, NULL, &err);
+        ck_assert_msg(rc == 0, "run %zu: exit %d\n%s", i, rc, err);
+        ck_assert_msg(strstr(err, want) != NULL, "run %zu: no\n%s in\n%s", i, want, err);
+        free(err);
+    }
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip_cli");
@@ -176,6 +218,7 @@ static Suite *suite(void)
     tcase_add_test(tc, trip_flexible_summary);
     tcase_add_test(tc, sweep_flexible_beta);
     tcase_add_test(tc, trip_flexible_csv_stdout_refused);
+    tcase_add_test(tc, flexible_unused_is_a_warning);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -114,6 +114,7 @@ int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
         rs_trip_case_free(&tc);
         return status;
     }
+    rs_cli_trip_flex_unused(&tc, "adjust", d);
     rs_cli_laws laws;
     memset(&laws, 0, sizeof laws);
     status = rs_cli_trip_laws(&tc, &laws, d);

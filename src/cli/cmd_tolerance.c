@@ -136,6 +136,7 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         rs_trip_case_free(&base);
         return status;
     }
+    rs_cli_trip_flex_unused(&base, "tolerance", d);
     rs_study_mpi_init(NULL, NULL);
     int rank = rs_study_rank(), ranks = rs_study_ranks(), threads = omp_get_max_threads();
     rs_trip_source src;

@@ -196,6 +196,8 @@ int rs_cmd_trip(int argc, char **argv, rs_diag *d)
         rs_trip_case_free(&tc);
         return status;
     }
+    if (!(a.method & RS_METHOD_DYNAMIC)) rs_cli_trip_flex_unused(&tc, "--method paper", d);
+    if (a.rundown) rs_cli_trip_flex_unused(&tc, "the run-down (--rundown)", d);
     rs_cli_laws laws;
     memset(&laws, 0, sizeof laws);
     status = rs_cli_trip_laws(&tc, &laws, d);

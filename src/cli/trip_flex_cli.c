@@ -11,6 +11,18 @@
 
 #define RPM(w) ((w) / RS_RPM)
 
+void rs_cli_trip_flex_unused(const rs_trip_case *tc, const char *what, rs_diag *d)
+{
+    if (tc->spring_model != RS_SPRINGS_FLEXIBLE) return;
+    const char *file = tc->path;
+    int line = 0;
+    rs_trip_case_locate(tc, "spring_model", &file, &line);
+    rs_diag_warning(d, file, line, "spring_model",
+                    "\"flexible\" is simulated on the run-up by trip and sweep with the dynamic method; %s uses "
+                    "the quasi-static closed form",
+                    what);
+}
+
 int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_trip_result *fr, rs_diag *d)
 {
     memset(fr, 0, sizeof *fr);
