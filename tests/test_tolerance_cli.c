@@ -392,6 +392,39 @@ START_TEST(failing_points_are_one_line)
 }
 END_TEST
 
+/* No sample trips (the simulation gives up at spindle.end_speed below every trip): exit 5 with
+ * one error at the tolerances list's line (it had no line number). */
+START_TEST(no_sample_trips_is_a_physics_refusal)
+{
+    char cfg[512], sum[512];
+    snprintf(cfg, sizeof cfg, "%s/notrip.cfg", rs_test_tmpdir());
+    snprintf(sum, sizeof sum, "%s/s.csv", rs_test_tmpdir());
+    FILE *in = fopen(rs_test_source_path("cases/trip_tolerance.cfg"), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[2048];
+    int n = 0, tolerances_line = 0;
+    while (fgets(line, sizeof line, in)) {
+        n++;
+        if (!strncmp(line, "tolerances", 10)) tolerances_line = n;
+        if (!strncmp(line, "spindle = {", 11))
+            fputs("spindle = { start = \"3000 rpm\"; acceleration = \"20 rad/s^2\"; end_speed = \"3100 rpm\"; };\n", out);
+        else
+            fputs(line, out);
+    }
+    fclose(in);
+    fclose(out);
+    setenv("OMP_NUM_THREADS", "1", 1);
+    const char *args[] = {"tolerance", cfg, "--samples", "10", "--method", "dynamic", "--summary", sum, NULL};
+    char *err = NULL, want[1024];
+    int code = rs_test_run_cli(args, NULL, &err);
+    unsetenv("OMP_NUM_THREADS");
+    snprintf(want, sizeof want, "%s:%d: error: tolerances: no sample trips", cfg, tolerances_line);
+    ck_assert_msg(code == 5 && strstr(err, want), "exit %d, no \"%s\" in\n%s", code, want, err);
+    ck_assert(!rs_test_exists(sum));
+    free(err);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("tolerance_cli");
@@ -402,6 +435,7 @@ int main(void)
     tcase_add_test(tc, shipped_study_nominal_and_thread_independence);
     tcase_add_test(tc, bad_tolerances_and_usage);
     tcase_add_test(tc, failing_points_are_one_line);
+    tcase_add_test(tc, no_sample_trips_is_a_physics_refusal);
     tcase_add_test(tc, plot_keeps_script_and_data);
     tcase_add_test(tc, curves_case_by_the_ratio);
     tcase_add_test(tc, fe_per_sample_agrees_with_the_ratio);

@@ -207,8 +207,12 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
     if (status == RS_OK && rank == 0) {
         double lo = base.has_acceptance ? base.acceptance[0] / RS_RPM : 0, hi = base.has_acceptance ? base.acceptance[1] / RS_RPM : 0;
         status = rs_study_statistics(y, a.samples, lo, hi, &stats);
-        if (status == RS_ERR_PHYSICS)
-            rs_diag_error(d, a.case_path, 0, "tolerances", "no sample trips: there are no trip-speed statistics");
+        if (status == RS_ERR_PHYSICS) {
+            const char *file = base.path;
+            int line = 0;
+            rs_trip_case_locate(&base, "tolerances", &file, &line);
+            rs_diag_error(d, base.path, line, "tolerances", "no sample trips: there are no trip-speed statistics");
+        }
         double *xs = status == RS_OK ? malloc((size_t)a.samples * (size_t)nt * sizeof *xs) : NULL;
         if (status == RS_OK && !xs) status = RS_ERR_NOMEM;
         if (status == RS_OK) {
