@@ -289,11 +289,16 @@ START_TEST(sweep_bad_keys)
         {"inner_plunger.mass.x=1:2:3", "--set: error: inner_plunger.mass.x: inner_plunger.mass is not a group"},
         {"nosuch.group.key=1:2:3", "--set: error: nosuch.group.key: the case has no group nosuch"},
         {"spindle=1:2:3", "--set: error: spindle: is a group or list in the case (line 22)"},
-        {"adjustment.turns.[0]=1:2:3", "--set: error: adjustment.turns.[0]: adjustment.turns is not a list"},
+        {"spindle.start.[0]=1:2:3", "--set: error: spindle.start.[0]: spindle.start is not a list"},
         {"a.b.c.d.e.f.g.h.i=1:2:3", "--set: error: a.b.c.d.e.f.g.h.i: more than 8 parts"},
         {"inner_plunger.m@ss=1:2:3", "--set: error: inner_plunger.m@ss: malformed KEY at \"m@ss\""},
         {"spindle.deceleration=10:20:3", "--set: error: spindle.deceleration: sweep runs no run-down, so it would "
                                          "not change a row (the reset is trip --rundown)"},
+        /* settings no trip speed depends on gave identical rows */
+        {"adjustment.thread_pitch=1 mm:2 mm:3", "--set: error: adjustment.thread_pitch: only adjust reads the "
+                                                "adjustment group (rotspring adjust charts the turns), so it would not change a row"},
+        {"tolerances.[0].plus_minus=1:2:3", "--set: error: tolerances.[0].plus_minus: the tolerance study's settings "
+                                            "are not part of the bolt (rotspring tolerance), so it would not change a row"},
     };
     const char *dir = rs_test_tmpdir();
     char csv[512];
