@@ -401,6 +401,47 @@ START_TEST(paper_estimate_barely_snapping)
 }
 END_TEST
 
+/* A turns range wide enough to move the bolt where it has no trip: those rows are flagged
+ * "(no trip: ...)", the rest charted, one warning, exit 0 (the run stopped with three error
+ * lines, two without a line number, exit 1). */
+START_TEST(adjust_flags_settings_without_trip)
+{
+    char cfg[512], csv[512];
+    snprintf(cfg, sizeof cfg, "%s/wide.cfg", rs_test_tmpdir());
+    snprintf(csv, sizeof csv, "%s/wide.csv", rs_test_tmpdir());
+    FILE *in = fopen(trip_case(), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[2048];
+    while (fgets(line, sizeof line, in))
+        fputs(strncmp(line, "adjustment = {", 14) ? line
+                                                 : "adjustment = { thread_pitch = \"1 mm\"; turns = { from = -20.0; "
+                                                   "to = 20.0; steps = 5; }; };\n",
+              out);
+    fclose(in);
+    fclose(out);
+    const char *args[] = {"adjust", cfg, "--method", "paper", "--csv", csv, NULL};
+    char *o = NULL, *err = NULL;
+    int rc = rs_test_run_cli(args, &o, &err);
+    ck_assert_msg(rc == 0, "exit %d\n%s", rc, err);
+    ck_assert_msg(!strstr(err, "error:"), "%s", err);
+    ck_assert_ptr_nonnull(strstr(err, "warning: adjustment.turns: 2 of 5 settings give no trip"));
+    ck_assert_ptr_nonnull(strstr(o, "-20.0000              -  (no trip: "));
+    /* the nominal setting is the case's own trip speed */
+    const char *t[] = {"trip", trip_case(), "--method", "paper", NULL};
+    char *to = NULL;
+    ck_assert_int_eq(rs_test_run_cli(t, &to, NULL), 0);
+    const char *p = strstr(to, "paper's estimate (P34-P41)");
+    ck_assert_ptr_nonnull(p);
+    double paper = strtod(p + strlen("paper's estimate (P34-P41)"), NULL);
+    char want[64];
+    snprintf(want, sizeof want, "0.0000       0.0000      %.4f", paper);
+    ck_assert_msg(strstr(o, want) != NULL, "no \"%s\" in\n%s", want, o);
+    free(o);
+    free(err);
+    free(to);
+}
+END_TEST
+
 START_TEST(fe_curves_feed_the_trip_solver)
 {
     /* bar-model curves (64 elements, within ~1e-4 of the closed form) must give the
@@ -784,6 +825,7 @@ int main(void)
     tcase_add_test(tc, adjust_round_trip);
     tcase_add_test(tc, adjust_target_must_be_positive);
     tcase_add_test(tc, paper_estimate_barely_snapping);
+    tcase_add_test(tc, adjust_flags_settings_without_trip);
     tcase_add_test(tc, fe_curves_feed_the_trip_solver);
     tcase_add_test(tc, every_csv_is_strict);
     tcase_add_test(tc, error_lines_mean_nonzero_exit);

@@ -126,18 +126,43 @@ int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
         printf("Adjustment chart of %s: thread pitch %g mm, %s trip speed\n  %10s %12s %14s\n", tc.path,
                tc.thread_pitch * 1e3, a.method & RS_METHOD_DYNAMIC ? "simulated" : "paper's estimate of the",
                "turns", "shift mm", "trip rpm");
+    int refused = 0;
+    rs_diag *row = status == RS_OK ? rs_diag_alloc() : NULL;
+    if (status == RS_OK && !row) status = RS_ERR_NOMEM;
     for (int i = 0; i < n && status == RS_OK; i++) {
         double w;
         int early = 0;
-        char cell[32];
+        char cell[32], note[RS_DIAG_LEN + 16] = "";
         x[i] = tc.turns[i];
-        status = trip_at(&tc, a.method, x[i], &w, &early, d);
+        rs_diag_clear(row);
+        rs_diag_set_locator(row, rs_trip_case_locate, &tc);
+        status = trip_at(&tc, a.method, x[i], &w, &early, row);
+        if (status == RS_ERR_INPUT || status == RS_ERR_PHYSICS) {
+            /* the bushing moved the bolt where it has no trip (a spring loose, no onset below the
+             * springs' critical speed): a flagged row, as verify flags a row past omega_c */
+            for (int k = 0; k < row->n && !note[0]; k++) {
+                const char *tag = row->severity[k] == RS_SEV_ERROR ? strstr(row->text[k], ": error: ") : NULL;
+                if (tag) snprintf(note, sizeof note, "  (no trip: %s)", tag + 9);
+            }
+            w = NAN;
+            refused++;
+            status = RS_OK;
+        } else {
+            rs_diag_append(d, row);
+        }
         y[i] = w / RS_RPM;
         early_row[i] = early;
         if (status == RS_OK)
             printf("  %10.4f %12.4f %s%s\n", x[i], x[i] * tc.thread_pitch * 1e3, rs_cli_cell(cell, sizeof cell, y[i]),
-                   !isfinite(w) ? "  (no trip)" : early ? "  (onset below spindle.start: trips as soon as it starts)" : "");
+                   note[0]             ? note
+                   : !isfinite(w) ? "  (no trip)"
+                   : early        ? "  (onset below spindle.start: trips as soon as it starts)"
+                                  : "");
     }
+    rs_diag_free(row);
+    if (refused)
+        rs_diag_warning(d, NULL, 0, "adjustment.turns", "%d of %d settings give no trip (the table says why)", refused,
+                        n);
     int solved = 0;
     double t_sol = 0, w_sol = 0;
     if (status == RS_OK && target > 0) {
