@@ -210,6 +210,32 @@ START_TEST(flexible_unused_is_a_warning)
 }
 END_TEST
 
+/* sweep over a whole-number setting: every step's value stays whole ("8" was read as 8.0 and
+ * refused, "expected a whole number"); the flexible trip speed falls towards its converged
+ * value as the bars refine (docs/trip.md 14.3: 3309.3368 rpm at 8, 3309.2825 at 16). */
+START_TEST(sweep_whole_number_setting)
+{
+    char flex_case[4200], csv[512], line[4096];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    snprintf(csv, sizeof csv, "%s/elements.csv", rs_test_tmpdir());
+    const char *args[] = {"sweep", flex_case, "--set", "flexible.elements=8:16:2", "--method", "dynamic", "--csv", csv,
+                          NULL};
+    char *err = NULL;
+    int rc = rs_test_run_cli(args, NULL, &err);
+    ck_assert_msg(rc == 0, "exit %d\n%s", rc, err);
+    free(err);
+    FILE *f = fopen(csv, "r");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
+    double v[2] = {0, 0};
+    int rows = 0;
+    while (rows < 2 && fgets(line, sizeof line, f)) v[rows++] = strtod(strrchr(line, ',') + 1, NULL);
+    fclose(f);
+    ck_assert_int_eq(rows, 2);
+    ck_assert_msg(v[0] > v[1] && v[1] > 3309.0 && v[0] - v[1] < 0.2, "flexible %.4f, %.4f rpm", v[0], v[1]);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip_cli");
@@ -219,6 +245,7 @@ static Suite *suite(void)
     tcase_add_test(tc, sweep_flexible_beta);
     tcase_add_test(tc, trip_flexible_csv_stdout_refused);
     tcase_add_test(tc, flexible_unused_is_a_warning);
+    tcase_add_test(tc, sweep_whole_number_setting);
     suite_add_tcase(s, tc);
     return s;
 }

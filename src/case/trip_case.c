@@ -1,6 +1,7 @@
 /* trip_case.c: read and validate a trip case: springs, plungers, spindle, spring model, adjustment */
 /* SPDX-License-Identifier: MIT */
 #include <ctype.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -197,10 +198,15 @@ static int apply_override(rs_reader *r, config_t *cfg, const rs_case_override *o
         rs_cfg_mark_override(s);
         return RS_OK;
     }
+    /* a whole-number setting (flexible.elements) stays one when the value is whole: sweep and
+     * tolerance write every value as %.17g, and "8" as a float was "expected a whole number" */
+    int whole = plain && (type == CONFIG_TYPE_INT || type == CONFIG_TYPE_INT64) && v == floor(v) && fabs(v) < 2147483648.0;
     config_setting_remove(parent, saved_name);
-    config_setting_t *n = config_setting_add(parent, saved_name, plain ? CONFIG_TYPE_FLOAT : CONFIG_TYPE_STRING);
+    config_setting_t *n = config_setting_add(parent, saved_name,
+                                             whole ? CONFIG_TYPE_INT : plain ? CONFIG_TYPE_FLOAT : CONFIG_TYPE_STRING);
     if (!n) return RS_ERR_INPUT;
     rs_cfg_mark_override(n);
+    if (whole) return config_setting_set_int(n, (int)v) == CONFIG_TRUE ? RS_OK : RS_ERR_INPUT;
     if (plain) return config_setting_set_float(n, v) == CONFIG_TRUE ? RS_OK : RS_ERR_INPUT;
     return config_setting_set_string(n, ov->value) == CONFIG_TRUE ? RS_OK : RS_ERR_INPUT;
 }
