@@ -236,6 +236,37 @@ START_TEST(sweep_whole_number_setting)
 }
 END_TEST
 
+/* A flexible bolt that does not trip: one error line (exit 5).  The flexible run repeated the
+ * statics' "no onset" as an unplaced error line, and printed a lifted seat as -4.441e-16 N. */
+START_TEST(flexible_no_trip_is_one_error)
+{
+    char cfg[512];
+    snprintf(cfg, sizeof cfg, "%s/light_flex.cfg", rs_test_tmpdir());
+    FILE *in = fopen(rs_test_source_path("tests/data/extreme_trip_light.cfg"), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[2048];
+    int replaced = 0;
+    while (fgets(line, sizeof line, in)) {
+        int sm = !strncmp(line, "spring_model", 12);
+        fputs(sm ? "spring_model = \"flexible\";\n" : line, out);
+        replaced += sm;
+    }
+    fclose(in);
+    fclose(out);
+    ck_assert_int_eq(replaced, 1);
+    const char *args[] = {"trip", cfg, NULL};
+    char *o = NULL, *err = NULL;
+    int rc = rs_test_run_cli(args, &o, &err);
+    ck_assert_msg(rc == 5, "exit %d\n%s", rc, err);
+    const char *first = strstr(err, "error:");
+    ck_assert_msg(first && !strstr(first + 6, "error:"), "not one error line:\n%s", err);
+    ck_assert_ptr_nonnull(strstr(err, "light_flex.cfg:23: error: spindle: the plungers did not trip"));
+    ck_assert_msg(!strstr(o, "lowest seat forces -"), "a rounding residue printed as a force:\n%s", o);
+    free(o);
+    free(err);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip_cli");
@@ -246,6 +277,7 @@ static Suite *suite(void)
     tcase_add_test(tc, trip_flexible_csv_stdout_refused);
     tcase_add_test(tc, flexible_unused_is_a_warning);
     tcase_add_test(tc, sweep_whole_number_setting);
+    tcase_add_test(tc, flexible_no_trip_is_one_error);
     suite_add_tcase(s, tc);
     return s;
 }

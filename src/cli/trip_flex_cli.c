@@ -27,7 +27,13 @@ int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_tri
 {
     memset(fr, 0, sizeof *fr);
     fr->status = RS_ERR_INPUT;
-    rs_trip *t = rs_trip_alloc(&tc->params, d);
+    /* the statics again, for the parameters: what they say the quasi-static run has said already
+     * (as warnings); repeating it here gave an extra, unplaced error line (no onset of a pair) */
+    rs_diag *statics = rs_diag_alloc();
+    if (!statics) return RS_ERR_NOMEM;
+    rs_trip *t = rs_trip_alloc(&tc->params, statics);
+    if (!t) rs_diag_append(d, statics);
+    rs_diag_free(statics);
     if (!t) return RS_ERR_INPUT;
     rs_dyn_flexible fx = {tc->flexible_elements, tc->flexible_damping};
     /* laws->operating: [0] inner, [1] outer (at temperature) */
@@ -35,6 +41,9 @@ int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_tri
     rs_trip_free(t);
     return st;
 }
+
+/* A lifted-off seat's force is 0 to rounding: print it as 0, not -4.441e-16 N */
+static double unsigned_zero(double force) { return fabs(force) < 1e-9 ? 0.0 : force; }
 
 void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_trip_result *fr)
 {
@@ -54,8 +63,8 @@ void rs_cli_trip_flex_print(FILE *f, const rs_trip_result *quasi, const rs_dyn_t
     for (int i = 0; i < 2; i++)
         fprintf(f, "  %s spring: first surge %.2f Hz at rest; lowest seat forces %.4g N (inward end, at %.2f rpm), "
                    "%.4g N (outward end, at %.2f rpm)\n",
-                name[i], fr->surge_hz[i], fr->min_seat[i][0], RPM(fr->omega_min_seat[i][0]), fr->min_seat[i][1],
-                RPM(fr->omega_min_seat[i][1]));
+                name[i], fr->surge_hz[i], unsigned_zero(fr->min_seat[i][0]), RPM(fr->omega_min_seat[i][0]),
+                unsigned_zero(fr->min_seat[i][1]), RPM(fr->omega_min_seat[i][1]));
     static const char *const end_name[4] = {"outer spring on the outer plunger", "outer spring on the bushing",
                                             "inner spring on the inner plunger", "inner spring on the back cover"};
     if (fr->liftoff)
