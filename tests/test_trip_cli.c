@@ -289,11 +289,16 @@ START_TEST(sweep_bad_keys)
         {"inner_plunger.mass.x=1:2:3", "--set: error: inner_plunger.mass.x: inner_plunger.mass is not a group"},
         {"nosuch.group.key=1:2:3", "--set: error: nosuch.group.key: the case has no group nosuch"},
         {"spindle=1:2:3", "--set: error: spindle: is a group or list in the case (line 22)"},
-        {"adjustment.turns.[0]=1:2:3", "--set: error: adjustment.turns.[0]: adjustment.turns is not a list"},
+        {"spindle.start.[0]=1:2:3", "--set: error: spindle.start.[0]: spindle.start is not a list"},
         {"a.b.c.d.e.f.g.h.i=1:2:3", "--set: error: a.b.c.d.e.f.g.h.i: more than 8 parts"},
         {"inner_plunger.m@ss=1:2:3", "--set: error: inner_plunger.m@ss: malformed KEY at \"m@ss\""},
         {"spindle.deceleration=10:20:3", "--set: error: spindle.deceleration: sweep runs no run-down, so it would "
                                          "not change a row (the reset is trip --rundown)"},
+        /* settings no trip speed depends on gave identical rows */
+        {"adjustment.thread_pitch=1 mm:2 mm:3", "--set: error: adjustment.thread_pitch: only adjust reads the "
+                                                "adjustment group (rotspring adjust charts the turns), so it would not change a row"},
+        {"tolerances.[0].plus_minus=1:2:3", "--set: error: tolerances.[0].plus_minus: the tolerance study's settings "
+                                            "are not part of the bolt (rotspring tolerance), so it would not change a row"},
     };
     const char *dir = rs_test_tmpdir();
     char csv[512];
@@ -305,6 +310,8 @@ START_TEST(sweep_bad_keys)
         ck_assert_msg(rc == 1, "%s: exit %d", bad[i].set, rc);
         ck_assert_msg(rs_test_dir_entries(dir) == 0, "%s left a file behind", bad[i].set);
         ck_assert_msg(strncmp(err, bad[i].message, strlen(bad[i].message)) == 0, "%s: got \"%s\"", bad[i].set, err);
+        /* one line: the step that stopped the sweep is in it (it was a second error line) */
+        ck_assert_msg(strchr(err, '\n') == err + strlen(err) - 1, "%s: more than one line:\n%s", bad[i].set, err);
         ck_assert_msg(out[0] == '\0', "%s: stdout \"%s\"", bad[i].set, out);
         free(out);
         free(err);
@@ -339,6 +346,99 @@ START_TEST(adjust_round_trip)
     rs_trip_free(t);
     rs_trip_case_free(&tc);
     rs_diag_free(d);
+}
+END_TEST
+
+/* --target 0 or below was taken as "no target": the chart without the solution, exit 0 */
+START_TEST(adjust_target_must_be_positive)
+{
+    const char *targets[] = {"0", "-5", "-3300 rpm", "0 rpm"};
+    for (size_t i = 0; i < sizeof targets / sizeof targets[0]; i++) {
+        const char *args[] = {"adjust", trip_case(), "--target", targets[i], NULL};
+        char *out = NULL, *err = NULL;
+        int rc = rs_test_run_cli(args, &out, &err);
+        ck_assert_msg(rc == 2, "--target %s: exit %d", targets[i], rc);
+        ck_assert_msg(strstr(err, "rotspring: error: adjust: --target: a trip speed must be positive") &&
+                          strchr(err, '\n') == err + strlen(err) - 1,
+                      "--target %s: %s", targets[i], err);
+        ck_assert_str_eq(out, "");
+        free(out);
+        free(err);
+    }
+}
+END_TEST
+
+/* A plunger that only just snaps: static springs (k l), no friction, spindle held, r_0 a hair
+ * below the precompression l, so F_2(x) = m w_2^2 (r_0 + x) - k (l + x) = c x with
+ * c = k (l / r_0 - 1) << k, and the paper's travel time is exact: W = c x^2/2, v = x sqrt(c/m),
+ * t_2 = X^2 / int_0^X v dx = 2 sqrt(m / c).  The estimate's quadrature asked for less than the
+ * rounding of F (a difference of 28 N forces) and failed: "quadrature failed", exit 3. */
+START_TEST(paper_estimate_barely_snapping)
+{
+    char cfg[512], sum[512];
+    snprintf(cfg, sizeof cfg, "%s/barely.cfg", rs_test_tmpdir());
+    snprintf(sum, sizeof sum, "%s/barely.csv", rs_test_tmpdir());
+    FILE *in = fopen(rs_test_source_path("tests/data/tolerance_exact.cfg"), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[1024];
+    while (fgets(line, sizeof line, in)) {
+        char *at = strstr(line, "eccentricity = \"4.08 mm\"");
+        if (at)
+            fprintf(out, "%.*seccentricity = \"5.9994 mm\"%s", (int)(at - line), line, at + strlen("eccentricity = \"4.08 mm\""));
+        else
+            fputs(line, out);
+    }
+    fclose(in);
+    fclose(out);
+    const char *args[] = {"trip", cfg, "--method", "paper", "--summary", sum, NULL};
+    char *err = NULL;
+    int rc = rs_test_run_cli(args, NULL, &err);
+    ck_assert_msg(rc == 0, "exit %d: %s", rc, err);
+    free(err);
+    double k = 4700.0, l = 6e-3, r0 = 5.9994e-3, m = 0.045, c = k * (l / r0 - 1.0);
+    double t2 = rs_test_summary_value(sum, "paper_t2_s", NULL, 0);
+    ck_assert_msg(fabs(t2 / (2.0 * sqrt(m / c)) - 1.0) < 1e-6, "t_2 = %.10g s, exact %.10g s", t2, 2.0 * sqrt(m / c));
+}
+END_TEST
+
+/* A turns range wide enough to move the bolt where it has no trip: those rows are flagged
+ * "(no trip: ...)", the rest charted, one warning, exit 0 (the run stopped with three error
+ * lines, two without a line number, exit 1). */
+START_TEST(adjust_flags_settings_without_trip)
+{
+    char cfg[512], csv[512];
+    snprintf(cfg, sizeof cfg, "%s/wide.cfg", rs_test_tmpdir());
+    snprintf(csv, sizeof csv, "%s/wide.csv", rs_test_tmpdir());
+    FILE *in = fopen(trip_case(), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[2048];
+    while (fgets(line, sizeof line, in))
+        fputs(strncmp(line, "adjustment = {", 14) ? line
+                                                 : "adjustment = { thread_pitch = \"1 mm\"; turns = { from = -20.0; "
+                                                   "to = 20.0; steps = 5; }; };\n",
+              out);
+    fclose(in);
+    fclose(out);
+    const char *args[] = {"adjust", cfg, "--method", "paper", "--csv", csv, NULL};
+    char *o = NULL, *err = NULL;
+    int rc = rs_test_run_cli(args, &o, &err);
+    ck_assert_msg(rc == 0, "exit %d\n%s", rc, err);
+    ck_assert_msg(!strstr(err, "error:"), "%s", err);
+    ck_assert_ptr_nonnull(strstr(err, "warning: adjustment.turns: 2 of 5 settings give no trip"));
+    ck_assert_ptr_nonnull(strstr(o, "-20.0000              -  (no trip: "));
+    /* the nominal setting is the case's own trip speed */
+    const char *t[] = {"trip", trip_case(), "--method", "paper", NULL};
+    char *to = NULL;
+    ck_assert_int_eq(rs_test_run_cli(t, &to, NULL), 0);
+    const char *p = strstr(to, "paper's estimate (P34-P41)");
+    ck_assert_ptr_nonnull(p);
+    double paper = strtod(p + strlen("paper's estimate (P34-P41)"), NULL);
+    char want[64];
+    snprintf(want, sizeof want, "0.0000       0.0000      %.4f", paper);
+    ck_assert_msg(strstr(o, want) != NULL, "no \"%s\" in\n%s", want, o);
+    free(o);
+    free(err);
+    free(to);
 }
 END_TEST
 
@@ -723,6 +823,9 @@ int main(void)
     tcase_add_test(tc, sweep_trends);
     tcase_add_test(tc, sweep_bad_keys);
     tcase_add_test(tc, adjust_round_trip);
+    tcase_add_test(tc, adjust_target_must_be_positive);
+    tcase_add_test(tc, paper_estimate_barely_snapping);
+    tcase_add_test(tc, adjust_flags_settings_without_trip);
     tcase_add_test(tc, fe_curves_feed_the_trip_solver);
     tcase_add_test(tc, every_csv_is_strict);
     tcase_add_test(tc, error_lines_mean_nonzero_exit);

@@ -116,11 +116,18 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     rs_cli_io_trip_inputs(&io, &base);
     /* flexible springs: their trip speed beside the quasi-static one (docs/trip.md 14) */
     int flex = base.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
+    if (!(a.method & RS_METHOD_DYNAMIC)) rs_cli_trip_flex_unused(&base, "--method paper", d);
     rs_trip_case_free(&base);
     /* the sweep runs up only: a setting of the run-down alone would give identical rows */
     if (!strcmp(a.key, "spindle.deceleration")) {
         rs_diag_error(d, "--set", 0, a.key,
                       "sweep runs no run-down, so it would not change a row (the reset is trip --rundown)");
+        return RS_ERR_INPUT;
+    }
+    if (!strncmp(a.key, "adjustment", 10) || !strncmp(a.key, "tolerances", 10) || !strncmp(a.key, "acceptance", 10)) {
+        rs_diag_error(d, "--set", 0, a.key, "%s, so it would not change a row",
+                      a.key[1] == 'd' ? "only adjust reads the adjustment group (rotspring adjust charts the turns)"
+                                      : "the tolerance study's settings are not part of the bolt (rotspring tolerance)");
         return RS_ERR_INPUT;
     }
     rs_cli_io_output(&io, "--csv", a.csv);
@@ -161,10 +168,14 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
         snprintf(value, sizeof value, "%.17g%s%s", x[i], a.unit[0] ? " " : "", a.unit);
         rs_case_override ov = {a.key, value};
         rs_trip_case tc;
+        int from = d->n, errors = d->n_errors;
         status = rs_trip_case_load(a.case_path, &ov, 1, &tc, d);
-        if (status != RS_OK) {
-            rs_diag_error(d, "--set", 0, a.key, "the sweep stops at %s = %s: the case is invalid there (see above)",
-                          a.key, value);
+        if (status != RS_OK) { /* the step goes into the same line: one line per problem */
+            if (d->n_errors > errors && d->n > from)
+                rs_diag_annotate(d, from, " (the sweep stops at %s = %s)", a.key, value);
+            else
+                rs_diag_error(d, "--set", 0, a.key, "the sweep stops at %s = %s: the case is invalid there", a.key,
+                              value);
             break;
         }
         if (i == 0) { /* the header once the key is known to work */
