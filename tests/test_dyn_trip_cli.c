@@ -148,6 +148,125 @@ START_TEST(sweep_flexible_beta)
 }
 END_TEST
 
+/* --csv - cannot hold the trajectory and the seat forces: refused before any work, and no
+ * file called "-_springs.csv" appears (it did: the sibling of "-"). */
+START_TEST(trip_flexible_csv_stdout_refused)
+{
+    char flex_case[4200];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    const char *args[] = {"trip", flex_case, "--csv", "-", NULL};
+    char *out = NULL, *err = NULL;
+    int rc = rs_test_run_cli(args, &out, &err);
+    ck_assert_int_eq(rc, 2);
+    ck_assert_msg(strstr(err, "rotspring: error: trip: --csv - cannot be used with spring_model = \"flexible\"") &&
+                      strchr(err, '\n') == err + strlen(err) - 1,
+                  "stderr: %s", err);
+    ck_assert_str_eq(out, "");
+    ck_assert(!rs_test_exists("-_springs.csv"));
+    free(out);
+    free(err);
+}
+END_TEST
+
+/* What runs the quasi-static closed form on a flexible case says so, at spring_model's line
+ * (it did not: adjust, tolerance, --method paper and the run-down looked as if the bars ran). */
+START_TEST(flexible_unused_is_a_warning)
+{
+    char flex_case[4200], tol_case[512], want[4400];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    snprintf(tol_case, sizeof tol_case, "%s/flex_tol.cfg", rs_test_tmpdir());
+    FILE *in = fopen(flex_case, "r"), *out = fopen(tol_case, "w");
+    ck_assert(in && out);
+    char line[2048];
+    int spring_model_line = 0, n = 0;
+    while (fgets(line, sizeof line, in)) {
+        n++;
+        if (!strncmp(line, "spring_model", 12)) spring_model_line = n;
+        fputs(line, out);
+    }
+    fputs("tolerances = ( { setting = \"inner_plunger.mass\"; plus_minus = \"0.2 g\"; } );\n", out);
+    fclose(in);
+    fclose(out);
+    const struct {
+        const char *args[8], *what;
+    } runs[] = {
+        {{"adjust", flex_case, "--method", "paper", NULL}, "adjust"},
+        {{"trip", flex_case, "--method", "paper", NULL}, "--method paper"},
+        {{"sweep", flex_case, "--method", "paper", "--set", "spindle.acceleration=10:20:2", NULL}, "--method paper"},
+        {{"tolerance", tol_case, "--samples", "10", NULL}, "tolerance"},
+    };
+    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
+        const char *path = i == 3 ? tol_case : flex_case;
+        snprintf(want, sizeof want,
+                 "%s:%d: warning: spring_model: \"flexible\" is simulated on the run-up by trip and sweep with the "
+                 "dynamic method; %s uses the quasi-static closed form\n",
+                 path, spring_model_line, runs[i].what);
+        char *err = NULL;
+        int rc = rs_test_run_cli(runs[i].args, NULL, &err);
+        ck_assert_msg(rc == 0, "run %zu: exit %d\n%s", i, rc, err);
+        ck_assert_msg(strstr(err, want) != NULL, "run %zu: no\n%s in\n%s", i, want, err);
+        free(err);
+    }
+}
+END_TEST
+
+/* sweep over a whole-number setting: every step's value stays whole ("8" was read as 8.0 and
+ * refused, "expected a whole number"); the flexible trip speed falls towards its converged
+ * value as the bars refine (docs/trip.md 14.3: 3309.3368 rpm at 8, 3309.2825 at 16). */
+START_TEST(sweep_whole_number_setting)
+{
+    char flex_case[4200], csv[512], line[4096];
+    snprintf(flex_case, sizeof flex_case, "%s", rs_test_source_path("cases/trip_flexible.cfg"));
+    snprintf(csv, sizeof csv, "%s/elements.csv", rs_test_tmpdir());
+    const char *args[] = {"sweep", flex_case, "--set", "flexible.elements=8:16:2", "--method", "dynamic", "--csv", csv,
+                          NULL};
+    char *err = NULL;
+    int rc = rs_test_run_cli(args, NULL, &err);
+    ck_assert_msg(rc == 0, "exit %d\n%s", rc, err);
+    free(err);
+    FILE *f = fopen(csv, "r");
+    ck_assert_ptr_nonnull(f);
+    ck_assert_ptr_nonnull(fgets(line, sizeof line, f));
+    double v[2] = {0, 0};
+    int rows = 0;
+    while (rows < 2 && fgets(line, sizeof line, f)) v[rows++] = strtod(strrchr(line, ',') + 1, NULL);
+    fclose(f);
+    ck_assert_int_eq(rows, 2);
+    ck_assert_msg(v[0] > v[1] && v[1] > 3309.0 && v[0] - v[1] < 0.2, "flexible %.4f, %.4f rpm", v[0], v[1]);
+}
+END_TEST
+
+/* A flexible bolt that does not trip: one error line (exit 5).  The flexible run repeated the
+ * statics' "no onset" as an unplaced error line, and printed a lifted seat as -4.441e-16 N. */
+START_TEST(flexible_no_trip_is_one_error)
+{
+    char cfg[512];
+    snprintf(cfg, sizeof cfg, "%s/light_flex.cfg", rs_test_tmpdir());
+    FILE *in = fopen(rs_test_source_path("tests/data/extreme_trip_light.cfg"), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[2048];
+    int replaced = 0;
+    while (fgets(line, sizeof line, in)) {
+        int sm = !strncmp(line, "spring_model", 12);
+        fputs(sm ? "spring_model = \"flexible\";\n" : line, out);
+        replaced += sm;
+    }
+    fclose(in);
+    fclose(out);
+    ck_assert_int_eq(replaced, 1);
+    const char *args[] = {"trip", cfg, NULL};
+    char *o = NULL, *err = NULL;
+    int rc = rs_test_run_cli(args, &o, &err);
+    ck_assert_msg(rc == 5, "exit %d\n%s", rc, err);
+    const char *first = strstr(err, "error:");
+    ck_assert_msg(first && !strstr(first + 6, "error:"), "not one error line:\n%s", err);
+    ck_assert_ptr_nonnull(strstr(err, "light_flex.cfg:23: error: spindle: the plungers did not trip"));
+    ck_assert_msg(!strstr(o, "lowest seat forces -"), "a rounding residue printed as a force:\n%s", o);
+    free(o);
+    free(err);
+}
+END_TEST
+
 static Suite *suite(void)
 {
     Suite *s = suite_create("dyn_trip_cli");
@@ -155,6 +274,10 @@ static Suite *suite(void)
     tcase_set_timeout(tc, 120);
     tcase_add_test(tc, trip_flexible_summary);
     tcase_add_test(tc, sweep_flexible_beta);
+    tcase_add_test(tc, trip_flexible_csv_stdout_refused);
+    tcase_add_test(tc, flexible_unused_is_a_warning);
+    tcase_add_test(tc, sweep_whole_number_setting);
+    tcase_add_test(tc, flexible_no_trip_is_one_error);
     suite_add_tcase(s, tc);
     return s;
 }
