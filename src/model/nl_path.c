@@ -16,7 +16,7 @@
 #define NL_MARGIN_USE 0.5     /* an anchor covers s up to anchor_s + 0.5 anchor_mu */
 #define NL_DRIFT 0.1          /* margin drift (relative) below which anchors are spaced out further */
 #define NL_POWER_MAX 40       /* power iterations for the margin */
-#define NL_POWER_TOL 1e-3     /* relative change of the Rayleigh quotient at which it stops */
+#define NL_POWER_TOL 1e-2     /* relative change of the Rayleigh quotient at which it stops */
 
 /* ---- point by point ------------------------------------------------------ */
 
