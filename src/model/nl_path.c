@@ -91,6 +91,17 @@ static void restore_point(nl_work *w, int k)
     memcpy(w->rot, p->keep_rot + sl * 9 * nn, 9 * nn * sizeof(double));
 }
 
+/* out = sum_j l[j] kept[slot sl[j]] over n values per point. */
+static void combine(double *restrict out, const double *restrict kept, size_t n, int k, const int *sl, const double *l)
+{
+    const double *x0 = kept + (size_t)sl[0] * n;
+    for (size_t i = 0; i < n; i++) out[i] = l[0] * x0[i];
+    for (int j = 1; j < k; j++) {
+        const double *x = kept + (size_t)sl[j] * n;
+        for (size_t i = 0; i < n; i++) out[i] += l[j] * x[i];
+    }
+}
+
 /* The predictor: the state at s from the polynomial in s through the newest
  * kept points (up to NL_PREDICTOR_POINTS), translations and R - I alike, each
  * R then made orthogonal again by one Newton step of the polar
@@ -109,11 +120,9 @@ static void extrapolate(nl_work *w, double s, const char *fixed_spin)
         for (int q = 0; q < k; q++)
             if (q != j) l[j] *= (s - p->keep_s[sl[q]]) / (p->keep_s[sl[j]] - p->keep_s[sl[q]]);
     }
-    for (size_t i = 0; i < 3 * nn; i++) {
-        double v = 0.0;
-        for (int j = 0; j < k; j++) v += l[j] * p->keep_ut[(size_t)sl[j] * 3 * nn + i];
-        w->ut[i] = v;
-    }
+    /* the sums point by point, each over all values at once (contiguous) */
+    combine(w->ut, p->keep_ut, 3 * nn, k, sl, l);
+    combine(w->rot, p->keep_rot, 9 * nn, k, sl, l);
     /* the constrained dofs keep their values exactly: Newton never corrects
      * them, and repeated extrapolation would let their round-off grow */
     const rs_model *m = w->m;
@@ -123,20 +132,15 @@ static void extrapolate(nl_work *w, double s, const char *fixed_spin)
             w->ut[3 * node + dof % 6] = p->keep_ut[(size_t)sl[0] * 3 * nn + 3 * (size_t)node + (size_t)(dof % 6)];
     }
     for (size_t i = 0; i < nn; i++) {
-        double e[9], dm[9];
-        for (int c = 0; c < 9; c++) {
-            double v = 0.0;
-            for (int j = 0; j < k; j++) v += l[j] * p->keep_rot[(size_t)sl[j] * 9 * nn + 9 * i + (size_t)c];
-            e[c] = v;
-        }
-        for (int a = 0; a < 3; a++)
-            for (int b = 0; b < 3; b++)
-                dm[3 * a + b] = e[3 * a + b] + e[3 * b + a] + (e[a] * e[b] + e[3 + a] * e[3 + b] + e[6 + a] * e[6 + b]);
-        double *out = w->rot + 9 * i;
+        double e[9], dm[9], *out = w->rot + 9 * i;
         if (fixed_spin[i]) { /* a constrained rotation: kept as well */
             memcpy(out, p->keep_rot + (size_t)sl[0] * 9 * nn + 9 * i, 9 * sizeof(double));
             continue;
         }
+        memcpy(e, out, sizeof e);
+        for (int a = 0; a < 3; a++)
+            for (int b = 0; b < 3; b++)
+                dm[3 * a + b] = e[3 * a + b] + e[3 * b + a] + (e[a] * e[b] + e[3 + a] * e[3 + b] + e[6 + a] * e[6 + b]);
         for (int a = 0; a < 3; a++)
             for (int b = 0; b < 3; b++)
                 out[3 * a + b] = e[3 * a + b] - 0.5 * (dm[3 * a + b] + e[3 * a] * dm[b] + e[3 * a + 1] * dm[3 + b] +
