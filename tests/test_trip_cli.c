@@ -442,6 +442,47 @@ START_TEST(adjust_flags_settings_without_trip)
 }
 END_TEST
 
+/* A case with a list of accelerations (trip's Fig. 13b): adjust, sweep and tolerance run the
+ * first value and say so at spindle.acceleration's line (they did it silently). */
+START_TEST(first_acceleration_is_a_warning)
+{
+    char cfg[512], want[1024];
+    snprintf(cfg, sizeof cfg, "%s/betas.cfg", rs_test_tmpdir());
+    FILE *in = fopen(trip_case(), "r"), *out = fopen(cfg, "w");
+    ck_assert(in && out);
+    char line[2048];
+    int n = 0, spindle_line = 0;
+    while (fgets(line, sizeof line, in)) {
+        n++;
+        if (!strncmp(line, "spindle = {", 11)) {
+            spindle_line = n;
+            fputs("spindle = { start = \"3000 rpm\"; acceleration = [\"5 rad/s^2\", \"20 rad/s^2\"]; };\n", out);
+        } else {
+            fputs(line, out);
+        }
+    }
+    fputs("tolerances = ( { setting = \"inner_plunger.mass\"; plus_minus = \"0.2 g\"; } );\n", out);
+    fclose(in);
+    fclose(out);
+    const struct {
+        const char *args[8], *what;
+    } runs[] = {
+        {{"adjust", cfg, "--method", "paper", NULL}, "adjust"},
+        {{"sweep", cfg, "--set", "inner_plunger.mass=44 g:46 g:2", "--method", "paper", NULL}, "sweep"},
+        {{"tolerance", cfg, "--samples", "10", NULL}, "tolerance"},
+    };
+    for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
+        snprintf(want, sizeof want,
+                 "%s:%d: warning: spindle.acceleration: a list of 2 values: %s runs the first, 5 rad/s^2", cfg,
+                 spindle_line, runs[i].what);
+        char *err = NULL;
+        int rc = rs_test_run_cli(runs[i].args, NULL, &err);
+        ck_assert_msg(rc == 0 && strstr(err, want), "run %zu: exit %d, no \"%s\" in\n%s", i, rc, want, err);
+        free(err);
+    }
+}
+END_TEST
+
 START_TEST(fe_curves_feed_the_trip_solver)
 {
     /* bar-model curves (64 elements, within ~1e-4 of the closed form) must give the
@@ -826,6 +867,7 @@ int main(void)
     tcase_add_test(tc, adjust_target_must_be_positive);
     tcase_add_test(tc, paper_estimate_barely_snapping);
     tcase_add_test(tc, adjust_flags_settings_without_trip);
+    tcase_add_test(tc, first_acceleration_is_a_warning);
     tcase_add_test(tc, fe_curves_feed_the_trip_solver);
     tcase_add_test(tc, every_csv_is_strict);
     tcase_add_test(tc, error_lines_mean_nonzero_exit);

@@ -153,6 +153,9 @@ long rs_cli_study_warned(const rs_cli_study *s);
 #include "rs_dyn.h"
 /* Run the flexible trip of tc (laws from rs_cli_trip_laws).  fr's samples: rs_dyn_trip_result_free. */
 int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_trip_result *fr, rs_diag *d);
+/* A warning at spindle.acceleration when tc lists several: what (a command) runs the first only
+ * (trip charts them all, Fig. 13b). */
+void rs_cli_trip_first_acceleration(const rs_trip_case *tc, const char *what, rs_diag *d);
 /* A warning at spring_model when tc is flexible but what (a command, or a part of one) runs the
  * quasi-static closed form only (the flexible model runs up with the dynamic method). */
 void rs_cli_trip_flex_unused(const rs_trip_case *tc, const char *what, rs_diag *d);

@@ -115,6 +115,7 @@ int rs_cmd_adjust(int argc, char **argv, rs_diag *d)
         return status;
     }
     rs_cli_trip_flex_unused(&tc, "adjust", d);
+    rs_cli_trip_first_acceleration(&tc, "adjust", d);
     rs_cli_laws laws;
     memset(&laws, 0, sizeof laws);
     status = rs_cli_trip_laws(&tc, &laws, d);

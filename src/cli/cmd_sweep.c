@@ -117,6 +117,7 @@ int rs_cmd_sweep(int argc, char **argv, rs_diag *d)
     /* flexible springs: their trip speed beside the quasi-static one (docs/trip.md 14) */
     int flex = base.spring_model == RS_SPRINGS_FLEXIBLE && (a.method & RS_METHOD_DYNAMIC);
     if (!(a.method & RS_METHOD_DYNAMIC)) rs_cli_trip_flex_unused(&base, "--method paper", d);
+    if (strcmp(a.key, "spindle.acceleration")) rs_cli_trip_first_acceleration(&base, "sweep", d);
     rs_trip_case_free(&base);
     /* the sweep runs up only: a setting of the run-down alone would give identical rows */
     if (!strcmp(a.key, "spindle.deceleration")) {

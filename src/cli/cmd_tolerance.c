@@ -137,6 +137,7 @@ int rs_cmd_tolerance(int argc, char **argv, rs_diag *d)
         return status;
     }
     rs_cli_trip_flex_unused(&base, "tolerance", d);
+    rs_cli_trip_first_acceleration(&base, "tolerance", d);
     rs_study_mpi_init(NULL, NULL);
     int rank = rs_study_rank(), ranks = rs_study_ranks(), threads = omp_get_max_threads();
     rs_trip_source src;

@@ -23,6 +23,17 @@ void rs_cli_trip_flex_unused(const rs_trip_case *tc, const char *what, rs_diag *
                     what);
 }
 
+void rs_cli_trip_first_acceleration(const rs_trip_case *tc, const char *what, rs_diag *d)
+{
+    if (tc->n_accel < 2) return;
+    const char *file = tc->path;
+    int line = 0;
+    rs_trip_case_locate(tc, "spindle.acceleration", &file, &line);
+    rs_diag_warning(d, file, line, "spindle.acceleration",
+                    "a list of %d values: %s runs the first, %g rad/s^2 (trip charts them all, Fig. 13b)", tc->n_accel,
+                    what, tc->accel[0]);
+}
+
 int rs_cli_trip_flex(const rs_trip_case *tc, const rs_cli_laws *laws, rs_dyn_trip_result *fr, rs_diag *d)
 {
     memset(fr, 0, sizeof *fr);
