@@ -341,6 +341,36 @@ START_TEST(nonlinear_fast_equals_point_by_point_at_limits)
 }
 END_TEST
 
+/* A loss of stability on the nonlinear path: the inner spring without
+ * precompression, centred on the shaft axis (z_a = -L/2), where the
+ * centrifugal load is symmetric and nothing pushes the spring sideways, so
+ * its tangent becomes indefinite (at 28,600-28,700 rpm, by the point-by-point
+ * path in 100 rpm steps; the linear model's critical speed is 27,790 rpm).
+ * The fast path reports the same first unstable speed and failed dof. */
+START_TEST(nonlinear_fast_finds_the_same_instability)
+{
+    rs_spring s = rs_test_inner_spring();
+    s.installed_length = s.free_length;
+    rs_spring_derive(&s);
+    rs_model *m = helix_model(&s, 24, NULL);
+    double z_a = -0.5 * s.installed_length;
+    rs_nl_stats st;
+    int n_bad;
+    compare_nonlinear("inner, free length, on the axis", m, &s, 35, 34000.0, 1, &z_a, 1e-8, &st, &n_bad);
+    ck_assert_int_eq(n_bad, 6); /* 29,000 ... 34,000 rpm */
+    double omega[35];
+    for (int i = 0; i < 35; i++) omega[i] = 34000.0 * RS_RPM * i / 34;
+    rs_model_point pts[35];
+    rs_diag *d = rs_diag_alloc();
+    ck_assert_int_eq(rs_model_sweep_nonlinear(m, &s, 35, omega, 1, &z_a, pts, d), RS_OK);
+    ck_assert_int_eq(pts[28].status, RS_OK);
+    ck_assert_int_eq(pts[29].status, RS_CRITICAL);
+    ck_assert_int_ge(pts[29].failed_dof, 0);
+    rs_diag_free(d);
+    rs_model_free(m);
+}
+END_TEST
+
 /* A curve's lengths share one sweeper; the fast path continues each
  * precompression from the last length's rest state: the same table as
  * point by point (each length precompressed from the free spring). */
@@ -446,6 +476,7 @@ int main(void)
     tcase_add_test(tc, krylov_against_refined);
     tcase_add_test(tc, nonlinear_fast_equals_point_by_point);
     tcase_add_test(tc, nonlinear_fast_equals_point_by_point_at_limits);
+    tcase_add_test(tc, nonlinear_fast_finds_the_same_instability);
     tcase_add_test(tc, curve_fast_equals_point_by_point);
     tcase_add_test(tc, threads_byte_identical);
     tcase_add_test(tc, case_selects_direct_sweep);
