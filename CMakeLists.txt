@@ -8,9 +8,12 @@ set(CMAKE_C_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
-# -O3 (with debug info, for profiles): the corotational element and the sweeps' vector loops
-# gain about 20 % over -O2 (docs/benchmark.md), with the same results to the bit (no fast-math)
-set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG" CACHE STRING "C flags of RelWithDebInfo builds" FORCE)
+# RelWithDebInfo at -O3 instead of CMake's -O2 (with debug info, for profiles): the nonlinear
+# sweeps gain about 20 % (docs/benchmark.md), with the same results to the bit (no fast-math).
+# Only CMake's own default is replaced: flags given with -D are kept.
+if(CMAKE_C_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG" CACHE STRING "C flags of RelWithDebInfo builds" FORCE)
+endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RS_WERROR   "Treat compiler warnings as errors (CI)" OFF)
