@@ -386,7 +386,7 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
     for (int q = 0; q < n_speed; q++) {
         int i = order[q];
         rs_model_point *pt = &out[(size_t)i * (size_t)stride];
-        int ps = dead, checked = 0, repeated = 0, refreshed = 0, step_dof = -1;
+        int ps = dead, checked = 0, repeated = 0, refreshed = 0, step_dof = -1, kept = 0;
         if (ps == RS_OK) {
             if (omega[i] == w_prev && have) { /* the state is this speed's equilibrium already (or the rest) */
                 ps = same_point(w, omega[i], z_a);
@@ -415,6 +415,7 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
         if (dead == RS_OK && (ps == RS_OK || ps == RS_ERR_PHYSICS)) { /* a converged point */
             if (ps == RS_OK) nl_point(w, omega[i], z_a, pt, r);
             keep_point(w, i, omega[i]);
+            kept = 1;
             if (repeated && p->n_prov == 0)
                 ; /* the last point again, and it was checked */
             else if ((checked || refreshed == 2) && ps == RS_OK) { /* its tangent is factorised: an anchor */
@@ -436,11 +437,12 @@ static int path_fast(nl_work *w, int pre, int n_speed, const int *order, const d
                               z_a * 1e3, k == RS_ERR_NOMEM ? " (out of memory)" : "");
                 return k;
             }
-            if (k > 0) {
+            if (k > 0) { /* an earlier point was unstable: it and all after it, this one too */
                 mark_unstable(w, k, failed_dof, z_a, out, stride);
                 dead = RS_CRITICAL;
                 dead_dof = failed_dof;
-                continue;
+                if (kept) continue;
+                ps = dead;
             }
         }
         if (ps == RS_OK) {
