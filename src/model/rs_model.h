@@ -199,8 +199,9 @@ typedef struct rs_nl_options {
     rs_nl_monitor_fn monitor; /* may be NULL */
     void *ctx;             /* for monitor */
     rs_nl_stats *stats;    /* filled when not NULL */
-    int predictor;         /* sweeps: 1 = tangent predictor and modified Newton (the fast path), 0 = each
-                              speed continued from the last by full Newton (the point-by-point path) */
+    int predictor;         /* sweeps: 1 = the fast path (extrapolated predictor, modified Newton, the
+                              stability checked at anchors: docs/nonlinear.md 3), 0 = each speed
+                              continued from the last by full Newton, every point checked (point by point) */
     int threads;           /* sweeps: OpenMP threads over the offsets; 0 = omp_get_max_threads() */
 } rs_nl_options;
 /* max_iter 25, load_steps 4, max_cuts 10, rtol 1e-10, reaction_rtol 1e-8,
