@@ -68,6 +68,8 @@ void nl_save(nl_work *w, int restore);                /* keep (0) or restore (1)
 int nl_assemble(nl_work *w, int tangent);             /* internal forces, and with tangent the tangent into kt */
 void nl_residual(nl_work *w, double omega, double z_a, double lambda, const double *f_dead);
 void nl_update(nl_work *w);                           /* apply the increment du */
+int nl_factorize(nl_work *w, double omega);           /* kt - omega^2 G factorised (counted) */
+int nl_measure(nl_work *w, int stage, double load, int it, double *worst, double *dr); /* after nl_residual */
 int nl_march(nl_work *w, int stage, double p0, double p1, double z_a, const double *f_dead, int check_end);
 double nl_coil_gap(const nl_work *w);
 void nl_point(const nl_work *w, double omega, double z_a, rs_model_point *pt, double *r);

@@ -155,10 +155,7 @@ static int factor_here(nl_work *w, double omega)
 {
     int st = nl_assemble(w, 1);
     if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
-    st = rs_solver_set_stiffness(w->solver, w->kt);
-    if (st != RS_OK) return st;
-    w->factorisations++;
-    return rs_solver_factorize(w->solver, omega);
+    return nl_factorize(w, omega);
 }
 
 /* How far in s = omega^2 the factorised (positive definite) tangent
@@ -262,9 +259,8 @@ static int same_point(nl_work *w, double omega, double z_a)
     int st = nl_assemble(w, 0);
     if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
     nl_residual(w, omega, z_a, 1.0, NULL);
-    double worst = fmax(w->res_force / w->fref, w->res_moment / (w->fref * w->lref));
-    if (w->opt.monitor) w->opt.monitor(w->opt.ctx, 2, omega, 0, w->res_force / w->fref, w->res_moment / (w->fref * w->lref));
-    for (int k = 0; k < w->m->n_fixed; k++) w->rprev[k] = w->res[w->m->fixed[k]];
+    double worst, dr;
+    if (nl_measure(w, 2, omega, 0, &worst, &dr) != RS_OK) return RS_ERR_NUMERIC;
     return worst <= w->opt.rtol ? RS_OK : RS_ERR_NUMERIC;
 }
 
@@ -309,16 +305,8 @@ static int step_fast(nl_work *w, double omega0, double omega1, double z_a, int *
         st = nl_assemble(w, 0);
         if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
         nl_residual(w, omega1, z_a, 1.0, NULL);
-        double rf = w->res_force / w->fref, rm = w->res_moment / (w->fref * w->lref), dr = 0.0;
-        for (int k = 0; k < m->n_fixed; k++) {
-            double r = w->res[m->fixed[k]], scale = m->fixed[k] % 6 < 3 ? 1.0 : w->lref;
-            dr = fmax(dr, fabs(r - w->rprev[k]) / scale);
-            w->rprev[k] = r;
-        }
-        dr /= w->fref;
-        if (w->opt.monitor) w->opt.monitor(w->opt.ctx, 2, omega1, it, rf, rm);
-        if (!isfinite(rf) || !isfinite(rm)) return RS_ERR_NUMERIC;
-        double worst = fmax(rf, rm);
+        double worst, dr;
+        if (nl_measure(w, 2, omega1, it, &worst, &dr) != RS_OK) return RS_ERR_NUMERIC;
         int small = worst <= w->opt.rtol || (fresh && it >= 2 && worst <= 1e3 * w->opt.rtol && worst > 0.3 * prev);
         /* the reactions' remaining error of a linearly converging iteration is
          * about rho / (1 - rho) times their last change, rho the change's ratio */

@@ -158,6 +158,36 @@ void nl_update(nl_work *w)
     }
 }
 
+/* The tangent assembled last (kt) minus omega^2 G (N11), factorised on the
+ * analysed pattern; counted in w->factorisations. */
+int nl_factorize(nl_work *w, double omega)
+{
+    int st = rs_solver_set_stiffness(w->solver, w->kt);
+    if (st != RS_OK) return st;
+    w->factorisations++;
+    return rs_solver_factorize(w->solver, omega);
+}
+
+/* After nl_residual: *worst, the larger of the force and moment residuals
+ * relative to the load scale (moments also over the model size); *dr, how
+ * much the reactions changed since the last evaluation, relative to that
+ * scale (their values are kept for the next); the monitor told.
+ * RS_ERR_NUMERIC when a residual is not finite. */
+int nl_measure(nl_work *w, int stage, double load, int it, double *worst, double *dr)
+{
+    const rs_model *m = w->m;
+    double rf = w->res_force / w->fref, rm = w->res_moment / (w->fref * w->lref), d = 0.0;
+    for (int k = 0; k < m->n_fixed; k++) {
+        double r = w->res[m->fixed[k]], scale = m->fixed[k] % 6 < 3 ? 1.0 : w->lref;
+        d = fmax(d, fabs(r - w->rprev[k]) / scale);
+        w->rprev[k] = r;
+    }
+    *dr = d / w->fref;
+    *worst = fmax(rf, rm);
+    if (w->opt.monitor) w->opt.monitor(w->opt.ctx, stage, load, it, rf, rm);
+    return isfinite(rf) && isfinite(rm) ? RS_OK : RS_ERR_NUMERIC;
+}
+
 /* Newton at fixed (omega, z_a, lambda): the constrained dofs go to lambda
  * times their prescribed values.  RS_OK; RS_CRITICAL (a tangent was not
  * positive definite), NL_UNSTABLE (converged to an equilibrium whose tangent
@@ -177,18 +207,8 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
         int st = nl_assemble(w, 1);
         if (st != RS_OK) return st == RS_ERR_NOMEM ? st : RS_ERR_NUMERIC;
         nl_residual(w, omega, z_a, lambda, f_dead);
-        double rf = w->res_force / w->fref, rm = w->res_moment / (w->fref * w->lref);
-        double dr = 0.0;
-        for (int k = 0; k < m->n_fixed; k++) {
-            double r = w->res[m->fixed[k]];
-            double scale = m->fixed[k] % 6 < 3 ? 1.0 : w->lref;
-            dr = fmax(dr, fabs(r - w->rprev[k]) / scale);
-            w->rprev[k] = r;
-        }
-        dr /= w->fref;
-        if (w->opt.monitor) w->opt.monitor(w->opt.ctx, stage, stage == 1 ? lambda : omega, it, rf, rm);
-        if (!isfinite(rf) || !isfinite(rm)) return RS_ERR_NUMERIC;
-        double worst = fmax(rf, rm);
+        double worst, dr;
+        if (nl_measure(w, stage, stage == 1 ? lambda : omega, it, &worst, &dr) != RS_OK) return RS_ERR_NUMERIC;
         /* converged: the residual below rtol, or stalled at the round-off
          * floor within 1e3 rtol (the axial force of a stiff wire is a small
          * difference of large displacements: docs/nonlinear.md 4); and the
@@ -198,17 +218,12 @@ static int nl_newton(nl_work *w, int stage, double omega, double z_a, double lam
         if (!pending && small && (it == 0 || dr <= w->opt.reaction_rtol)) {
             *iters = it;
             if (!check_stable) return RS_OK;
-            st = rs_solver_set_stiffness(w->solver, w->kt);
-            if (st != RS_OK) return st;
-            st = rs_solver_factorize(w->solver, omega);
-            w->factorisations++;
+            st = nl_factorize(w, omega);
             return st == RS_CRITICAL ? NL_UNSTABLE : st;
         }
         if (it <= 1) first = fmax(first, worst); /* it = 0 may precede the prescribed increments */
         if (it >= w->opt.max_iter || (it >= 3 && worst > 1e3 * first)) return RS_ERR_NUMERIC;
-        /* K_T - omega^2 G (N11) on the analysed pattern */
-        st = rs_solver_set_stiffness(w->solver, w->kt);
-        if (st == RS_OK) st = rs_solver_factorize(w->solver, omega), w->factorisations++;
+        st = nl_factorize(w, omega);
         if (st != RS_OK) return st;
         for (size_t k = 0; k < n; k++) w->rhs[k] = -w->res[k];
         st = rs_solver_solve(w->solver, 1, w->rhs, w->dfix, w->du, NULL);
@@ -546,6 +561,15 @@ rs_nl_sweeper *rs_nl_sweeper_alloc(const rs_model *m, const rs_spring *s, const 
     return sw;
 }
 
+/* The worker's state := the precompressed state at rest kept in pre_*. */
+static void sweeper_load_rest(const rs_nl_sweeper *sw, nl_work *w)
+{
+    size_t nn = (size_t)sw->m->n_node, nf = (size_t)sw->m->n_fixed + 1;
+    memcpy(w->ut, sw->pre_ut, nn * 3 * sizeof *w->ut);
+    memcpy(w->rot, sw->pre_rot, nn * 9 * sizeof *w->rot);
+    memcpy(w->fixcur, sw->pre_fix, nf * sizeof *w->fixcur);
+}
+
 /* Stage 1 on the first worker: the precompression m->fixed_u at rest (no
  * load depends on z_a there).  The fast path continues it from the last
  * run's rest state when there is one (a curve's next length), the prescribed
@@ -557,9 +581,7 @@ static int sweeper_precompress(rs_nl_sweeper *sw)
     size_t nn = (size_t)sw->m->n_node, nf = (size_t)sw->m->n_fixed + 1;
     int pre = RS_ERR_NUMERIC;
     if (sw->have_rest && sw->o.predictor) {
-        memcpy(w->ut, sw->pre_ut, nn * 3 * sizeof *w->ut);
-        memcpy(w->rot, sw->pre_rot, nn * 9 * sizeof *w->rot);
-        memcpy(w->fixcur, sw->pre_fix, nf * sizeof *w->fixcur);
+        sweeper_load_rest(sw, w);
         memcpy(w->fix0, sw->pre_fix, nf * sizeof *w->fix0);
         int steps = w->opt.load_steps;
         w->opt.load_steps = 1; /* a small change: one step first, cut if need be */
@@ -592,7 +614,7 @@ int rs_nl_sweeper_run(rs_nl_sweeper *sw, int n_speed, const double *omega, int n
         }
     rs_diag **od = calloc((size_t)n_offset + 1, sizeof *od); /* per offset: messages in offset order */
     int *order = malloc(((size_t)n_speed + 1) * sizeof *order);
-    size_t nn = (size_t)m->n_node, nf = (size_t)m->n_fixed + 1;
+    size_t nf = (size_t)m->n_fixed + 1;
     int st = od && order ? RS_OK : RS_ERR_NOMEM;
     for (int j = 0; st == RS_OK && j < n_offset; j++)
         if (!(od[j] = rs_diag_alloc())) st = RS_ERR_NOMEM;
@@ -627,11 +649,7 @@ int rs_nl_sweeper_run(rs_nl_sweeper *sw, int n_speed, const double *omega, int n
             nl_work *w = sw->ws[omp_get_thread_num()];
             w->d = od[j];
             rs_solver_set_diag(w->solver, od[j]);
-            if (pre == RS_OK) {
-                memcpy(w->ut, sw->pre_ut, nn * 3 * sizeof *sw->pre_ut);
-                memcpy(w->rot, sw->pre_rot, nn * 9 * sizeof *sw->pre_rot);
-                memcpy(w->fixcur, sw->pre_fix, nf * sizeof *sw->pre_fix);
-            }
+            if (pre == RS_OK) sweeper_load_rest(sw, w);
             int sj = nl_path_follow(w, pre, n_speed, order, omega, z_a[j], out + j, n_offset,
                                     sw->r + nf * (size_t)omp_get_thread_num());
             if (sj != RS_OK) {
